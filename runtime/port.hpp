@@ -116,10 +116,14 @@ class Input final : public InputBase {
   bool updated() const { return updated_; }  // a new sample arrived since the previous step
 
   void refresh() override {
-    if (channel_) channel_->read(local_);
-    const uint64_t seq = current_->msg.header().seq();
-    updated_ = has_value() && seq != last_seq_;
-    last_seq_ = seq;
+    if (channel_) {
+      // The channel says what is new: a writer in another process restarts its seq from 1.
+      updated_ = channel_->read(local_);
+    } else {
+      const uint64_t seq = current_->msg.header().seq();
+      updated_ = has_value() && seq != last_seq_;
+      last_seq_ = seq;
+    }
     if (connected() && stale()) ++stale_steps_;
   }
 

@@ -140,5 +140,29 @@ TEST(CrossThreadInput, NeverTearsAndNeverGoesBack) {
   EXPECT_GT(reads, 0);
 }
 
+// The DDS bridge fills an input's channel with the remote writer's own numbering. After that
+// process restarts, its first sample carries seq 1 again, possibly the very seq this input saw
+// last: it is still a new sample, and a component waiting on updated() must see it.
+TEST(CrossProcessInput, ASampleOfARestartedWriterIsAnUpdateEvenWithARepeatedSeq) {
+  Sink sink("sink");
+  Stamped<msg::Scalar> sample;
+  sample.msg.header().seq(1);
+  sample.msg.value(1.0);
+  sample.arrival_ns = 1'000'000;
+  sink.level.channel().write(sample);
+  sink.step(at_ms(1));
+  EXPECT_TRUE(sink.level.updated());
+  sink.step(at_ms(2));
+  EXPECT_FALSE(sink.level.updated());
+  sample.msg.value(2.0);  // the writer's process restarted: its first write is seq 1 again
+  sample.arrival_ns = 3'000'000;
+  sink.level.channel().write(sample);
+  sink.step(at_ms(3));
+  EXPECT_TRUE(sink.level.updated());
+  EXPECT_DOUBLE_EQ(sink.level->value(), 2.0);
+  sink.step(at_ms(4));
+  EXPECT_FALSE(sink.level.updated());
+}
+
 }  // namespace
 }  // namespace gondola
