@@ -42,9 +42,9 @@ void EventLog::raise(Id id, const char* fmt, ...) {
   va_start(args, fmt);
   std::vsnprintf(scratch_.text.data(), scratch_.text.size(), fmt, args);
   va_end(args);
-  records_.push(scratch_);
+  // A full queue (its drainer stalled) keeps the count for the next record, so counts add up to the total.
+  if (records_.push(scratch_)) kind.unreported = 0;
   kind.last_record_ns = now;
-  kind.unreported = 0;
 }
 
 }  // namespace gondola
