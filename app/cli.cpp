@@ -1,10 +1,43 @@
 #include "app/cli.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
+#include <system_error>
+#include <unistd.h>
 
 namespace gondola::cli {
+
+namespace {
+
+std::string range_text(double lo, double hi) {
+  std::ostringstream m;
+  m << lo << ".." << hi;
+  return m.str();
+}
+
+}  // namespace
+
+double number_in_range(const std::string& option, const std::string& text, double lo, double hi) {
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(x))
+    throw UsageError(option + " " + text + ": expected a finite number in " + range_text(lo, hi));
+  if (x < lo || x > hi) throw UsageError(option + " " + text + ": expected a number in " + range_text(lo, hi));
+  return x;
+}
+
+void make_output_dir(const std::string& option, const std::string& dir) {
+  if (dir.empty()) throw UsageError(option + " needs a directory name (it is created if missing)");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw UsageError(option + " " + dir + ": cannot create the directory (" + ec.message() + ")");
+  if (!std::filesystem::is_directory(dir, ec)) throw UsageError(option + " " + dir + ": exists and is not a directory");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw UsageError(option + " " + dir + ": the directory is not writable; expected a directory you can write to");
+}
 
 Args::Args(const std::vector<std::string>& argv, std::set<std::string> flags, std::set<std::string> options,
            std::map<std::string, std::size_t> multi_options) {
@@ -29,7 +62,8 @@ Args::Args(const std::vector<std::string>& argv, std::set<std::string> flags, st
         if (i + 1 >= argv.size()) throw UsageError(key + " needs a value");
         value = argv[++i];
       }
-      values_[key] = value;
+      if (!values_.emplace(key, value).second)
+        throw UsageError(key + " is given twice (" + values_[key] + " and " + value + "); give it once");
     } else if (auto m = multi_options.find(key); m != multi_options.end()) {
       if (inline_value) throw UsageError(key + " takes " + std::to_string(m->second) + " values, as separate words");
       std::vector<std::string> taken;
@@ -38,7 +72,7 @@ Args::Args(const std::vector<std::string>& argv, std::set<std::string> flags, st
           throw UsageError(key + " needs " + std::to_string(m->second) + " values");
         taken.push_back(argv[++i]);
       }
-      multi_values_[key] = std::move(taken);
+      if (!multi_values_.emplace(key, std::move(taken)).second) throw UsageError(key + " is given twice; give it once");
     } else {
       std::string known;
       for (const auto& f : flags) known += " " + f;
@@ -72,13 +106,8 @@ double Args::number(const std::string& name, double fallback) const {
 }
 
 double Args::number_in(const std::string& name, double fallback, double lo, double hi) const {
-  const double x = number(name, fallback);
-  if (x < lo || x > hi) {
-    std::ostringstream m;
-    m << name << " " << x << ": expected a number in " << lo << ".." << hi;
-    throw UsageError(m.str());
-  }
-  return x;
+  auto v = get(name);
+  return v ? number_in_range(name, *v, lo, hi) : fallback;
 }
 
 std::vector<std::string> Args::values(const std::string& name) const {
@@ -90,8 +119,19 @@ long Args::integer(const std::string& name, long fallback) const {
   auto v = get(name);
   if (!v) return fallback;
   char* end = nullptr;
+  errno = 0;
   const long x = std::strtol(v->c_str(), &end, 10);
   if (v->empty() || *end != '\0') throw UsageError(name + " " + *v + ": expected a whole number");
+  if (errno == ERANGE) throw UsageError(name + " " + *v + ": too large a number");
+  return x;
+}
+
+long Args::integer_in(const std::string& name, long fallback, long lo, long hi) const {
+  if (!get(name)) return fallback;  // the caller's default, which may mean "none" (-1)
+  const long x = integer(name, fallback);
+  if (x < lo || x > hi)
+    throw UsageError(name + " " + get_or(name, "") + ": expected a whole number in " + std::to_string(lo) + ".." +
+                     std::to_string(hi));
   return x;
 }
 

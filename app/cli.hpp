@@ -14,10 +14,19 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// `text`, the value of `option` (or a value's label, "--box DEC1"), as a finite number in lo..hi;
+// otherwise a UsageError quoting the text as typed and the range expected.
+double number_in_range(const std::string& option, const std::string& text, double lo, double hi);
+
+// Creates the output directory `dir` (the value of `option`) before any work is done, so that a
+// long run never ends on "cannot write"; a UsageError if it is empty or cannot be created or written.
+void make_output_dir(const std::string& option, const std::string& dir);
+
 class Args {
  public:
   // `flags` take no value; `options` take one; `multi_options` take the given number of values,
   // each its own word (`--radec 10 -30`; a value may be a negative number): see values().
+  // An option with values given twice is an error: which of the two was meant cannot be guessed.
   Args(const std::vector<std::string>& argv, std::set<std::string> flags, std::set<std::string> options,
        std::map<std::string, std::size_t> multi_options = {});
 
@@ -28,6 +37,9 @@ class Args {
   double number(const std::string& name, double fallback) const;             // finite
   double number_in(const std::string& name, double fallback, double lo, double hi) const;
   long integer(const std::string& name, long fallback) const;
+  // Checked before any narrowing, so that 4294967297 is refused rather than read as 1; the
+  // fallback (when the option is absent) is returned as it is.
+  long integer_in(const std::string& name, long fallback, long lo, long hi) const;
   // The values of a multi-value option, in order; empty if it was not given.
   std::vector<std::string> values(const std::string& name) const;
 

@@ -2,7 +2,6 @@
 // UTC, as one JSON line (the same library calls the 120 Hz code makes: sky/).
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -15,17 +14,6 @@
 
 namespace gondola::app {
 namespace {
-
-double finite_number(const std::string& option, const std::string& text, double lo, double hi) {
-  char* end = nullptr;
-  const double x = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(x))
-    throw cli::UsageError(option + " " + text + ": expected a finite number");
-  if (x < lo || x > hi)
-    throw cli::UsageError(option + " " + text + ": expected a number in " + std::to_string(lo) + ".." +
-                          std::to_string(hi));
-  return x;
-}
 
 sky::TimeScales utc_of(const cli::Args& args, double ut1_minus_utc_s) {
   const auto text = args.get("--utc");
@@ -52,8 +40,8 @@ std::optional<sky::RaDec> target_of(const cli::Args& args) {
   if (given != 1) throw cli::UsageError("give exactly one target: --radec RA_DEG DEC_DEG, --ra/--dec, or --sun");
   if (args.flag("--sun")) return std::nullopt;
   if (!radec.empty())
-    return sky::RaDec{sky::wrap_360(finite_number("--radec RA", radec[0], -360.0, 360.0)),
-                      finite_number("--radec DEC", radec[1], -90.0, 90.0)};
+    return sky::RaDec{sky::wrap_360(cli::number_in_range("--radec RA", radec[0], -360.0, 360.0)),
+                      cli::number_in_range("--radec DEC", radec[1], -90.0, 90.0)};
   if (!args.get("--ra") || !args.get("--dec")) throw cli::UsageError("--ra and --dec go together");
   return sky::RaDec{sky::wrap_360(args.number_in("--ra", 0.0, -360.0, 360.0)), args.number_in("--dec", 0.0, -90.0, 90.0)};
 }

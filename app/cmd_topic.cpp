@@ -76,8 +76,7 @@ int topic_echo(const std::vector<std::string>& argv) {
   cli::Args args(argv, {}, {"--domain", "--count", "--seconds", "--discovery"});
   if (args.positional().size() != 1) throw cli::UsageError("expected one topic name, e.g. plant.gyro");
   const int domain = tool_domain(args);
-  const long count = args.integer("--count", 0);
-  if (count < 0) throw cli::UsageError("--count must be >= 0 (0: no limit)");
+  const long count = args.integer_in("--count", 0, 0, 1'000'000'000);  // 0: no limit
   const double seconds = args.number_in("--seconds", 0.0, 0.0, 1e7);
   const double discovery_s = args.number_in("--discovery", 5.0, 0.1, 600.0);
   install_stop_handlers();
