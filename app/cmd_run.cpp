@@ -1,4 +1,7 @@
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
@@ -6,8 +9,40 @@
 #include "app/registry_all.hpp"
 #include "app/runner.hpp"
 #include "runtime/assembly.hpp"
+#include "sim/closed_loop/scenario_file.hpp"
 
 namespace gondola::app {
+
+std::string scenarios_help() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  // From the source tree, or from a build directory inside it.
+  for (const fs::path& dir : {fs::path("sim/scenarios"), exe.parent_path() / ".." / "sim" / "scenarios"}) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().extension() == ".xml") files.push_back(e.path());
+    if (files.empty()) continue;
+    std::sort(files.begin(), files.end());
+    std::string text = "  scenarios (" + dir.lexically_normal().string() + "):\n";
+    for (const fs::path& f : files) {
+      char line[400];
+      try {
+        const closed_loop::Scenario s = closed_loop::load_scenario(f.string());
+        // Its first sentence, to keep one line per scenario.
+        std::string summary = s.description.substr(0, s.description.find(". "));
+        if (summary.size() > 90) summary = summary.substr(0, 87) + "...";
+        std::snprintf(line, sizeof line, "    %-16s %5.0f s  %s\n", f.stem().c_str(), s.duration_s, summary.c_str());
+      } catch (const std::exception&) {
+        std::snprintf(line, sizeof line, "    %-18s (does not load: gondola run DEPLOY.xml --scenario %s says why)\n",
+                      f.stem().c_str(), f.stem().c_str());
+      }
+      text += line;
+    }
+    return text;
+  }
+  return "  scenarios: none found (sim/scenarios/ of the source tree); --scenario also takes a file\n";
+}
 
 int cmd_run(const std::vector<std::string>& argv) {
   cli::Args args(argv, {"--realtime", "--quiet", "--no-dds"}, {"--duration", "--out", "--process", "--domain", "--scenario"});
@@ -16,13 +51,19 @@ int cmd_run(const std::vector<std::string>& argv) {
   o.deployment_file = args.positional()[0];
   if (args.get("--duration")) o.duration_s = args.number_in("--duration", 10.0, 1e-6, 1e7);
   o.scenario = args.get_or("--scenario", "");
-  o.out_dir = args.get_or("--out", "");
   o.realtime = args.flag("--realtime");
+  // Simulated time runs without DDS: these would be silently ignored there.
+  for (const char* realtime_only : {"--domain", "--no-dds"})
+    if ((args.get(realtime_only) || args.flag(realtime_only)) && !o.realtime)
+      throw cli::UsageError(std::string(realtime_only) + " applies to real time only: add --realtime, or leave it out");
   o.process = args.get_or("--process", "");
   o.quiet = args.flag("--quiet");
-  o.domain = static_cast<int>(args.integer("--domain", -1));
-  if (o.domain < -1 || o.domain > 232) throw cli::UsageError("--domain must be a DDS domain id in 0..232");
+  o.domain = static_cast<int>(args.integer_in("--domain", -1, 0, 232));
   o.dds = !args.flag("--no-dds");
+  if (args.get("--out")) {
+    o.out_dir = *args.get("--out");
+    cli::make_output_dir("--out", o.out_dir);
+  }
   install_stop_handlers();
   const auto report = run_deployment(o, all_components());
   std::printf("%s\n", report.dump(2).c_str());

@@ -15,6 +15,7 @@ const std::vector<Command>& commands();
 
 // One function per subcommand, each in its own file.
 int cmd_run(const std::vector<std::string>& args);
+std::string scenarios_help();  // app/cmd_run.cpp: the scenarios `gondola run --help` lists
 int cmd_bench(const std::vector<std::string>& args);
 int cmd_check(const std::vector<std::string>& args);
 int cmd_launch(const std::vector<std::string>& args);

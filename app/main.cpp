@@ -1,4 +1,5 @@
 // gondola: one executable, subcommands in the style of git or ros2.
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -30,8 +31,10 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 2, argv + argc);
   for (const auto& c : gondola::app::commands()) {
     if (name != c.name) continue;
-    if (!args.empty() && args[0] == "--help") {
+    // --help anywhere: `gondola topic echo --help` as well as `gondola topic --help`.
+    if (std::find(args.begin(), args.end(), "--help") != args.end()) {
       std::printf("%s\n", c.help);
+      if (name == "run") std::printf("%s", gondola::app::scenarios_help().c_str());
       return 0;
     }
     try {
