@@ -1,6 +1,8 @@
 // `gondola coverage`: the science scan's sky coverage over a period at a site (SPEC.md §5
 // reference simulation): DIR/coverage.fits (HEALPix hit map), DIR/coverage.png (Mollweide, the
 // scan-strategy figure) and DIR/coverage.json (sky_fraction, hits_total, sun_violations, ...).
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -34,15 +36,6 @@ double unix_seconds_of_text(const std::string& option, const std::string& text) 
   return sky::unix_seconds_of(t);
 }
 
-double number_of(const std::string& option, const std::string& text, double lo, double hi) {
-  char* end = nullptr;
-  const double x = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(x) || x < lo || x > hi)
-    throw cli::UsageError(option + " " + text + ": expected a number in " + std::to_string(lo) + ".." +
-                          std::to_string(hi));
-  return x;
-}
-
 coverage::Options options_of(const cli::Args& args) {
   if (!args.positional().empty()) throw cli::UsageError("unexpected argument " + args.positional()[0]);
   coverage::Options o;
@@ -52,20 +45,21 @@ coverage::Options options_of(const cli::Args& args) {
   o.hours = args.number_in("--hours", o.hours, 1.0 / 3600.0, 24.0 * 31.0);
   const long nside = args.integer("--nside", o.nside);
   if (nside < 1 || nside > 2048 || (nside & (nside - 1)) != 0)
-    throw cli::UsageError("--nside " + std::to_string(nside) + ": expected a power of 2 from 1 to 2048");
+    throw cli::UsageError("--nside " + args.get_or("--nside", "") + ": expected a power of 2 from 1 to 2048");
   o.nside = static_cast<int>(nside);
   o.rate_hz = args.number_in("--rate", o.rate_hz, 1.0, 1000.0);
   const auto box = args.values("--box");
   if (!box.empty()) {
     modes::Corners corners;
     for (int i = 0; i < 4; ++i)
-      corners[i] = {number_of("--box RA" + std::to_string(i + 1), box[2 * i], -360.0, 360.0),
-                    number_of("--box DEC" + std::to_string(i + 1), box[2 * i + 1], -90.0, 90.0)};
+      corners[i] = {cli::number_in_range("--box RA" + std::to_string(i + 1), box[2 * i], -360.0, 360.0),
+                    cli::number_in_range("--box DEC" + std::to_string(i + 1), box[2 * i + 1], -90.0, 90.0)};
     o.box = corners;
   }
   if (args.get("--track-ra")) o.track_ra_deg = args.number_in("--track-ra", 0, -360, 360);
+  // Its range is the component's parameter's (science_el_every): checked, and named, by it.
   if (args.get("--el-every"))
-    o.modes_parameters.push_back({"science_el_every", static_cast<double>(args.integer("--el-every", 1))});
+    o.modes_parameters.push_back({"science_el_every", static_cast<double>(args.integer_in("--el-every", 1, -1'000'000, 1'000'000))});
   return o;
 }
 
@@ -76,12 +70,22 @@ int cmd_coverage(const std::vector<std::string>& argv) {
                  {"--lat", "--lon", "--alt", "--start", "--hours", "--nside", "--rate", "--out", "--track-ra",
                   "--el-every", "--width"},
                  {{"--box", 8}});
-  const coverage::Options options = options_of(args);
+  coverage::Options options = options_of(args);
   const auto out = args.get("--out");
   if (!out) throw cli::UsageError("--out DIR is required (where coverage.fits, .png and .json go)");
-  const int width = static_cast<int>(args.integer("--width", 1600));
-  if (width < 200 || width > 8000) throw cli::UsageError("--width " + std::to_string(width) + ": expected 200..8000 px");
+  const int width = static_cast<int>(args.integer_in("--width", 1600, 200, 8000));
   const bool quiet = args.flag("--quiet");
+  cli::make_output_dir("--out", *out);
+  if (!quiet) {
+    // About 24 lines whatever the period: each hour for a day, each day for a month.
+    const double every_h = std::max(1.0, std::round(options.hours / 24.0));
+    const auto wall0 = std::chrono::steady_clock::now();
+    options.on_hour = [every_h, wall0, total_h = options.hours](double done_h) {
+      if (std::fmod(done_h, every_h) != 0.0) return;
+      const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      std::fprintf(stderr, "  simulated %.0f / %.4g h (%.0f s)\n", done_h, total_h, wall_s);
+    };
+  }
 
   coverage::Result result;
   try {
@@ -89,7 +93,6 @@ int cmd_coverage(const std::vector<std::string>& argv) {
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(e.what());
   }
-  std::filesystem::create_directories(*out);
   const std::string fits = (std::filesystem::path(*out) / "coverage.fits").string();
   const std::string png = (std::filesystem::path(*out) / "coverage.png").string();
   coverage::write_fits(result, fits);

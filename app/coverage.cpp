@@ -50,8 +50,11 @@ void validate(const Options& o) {
 
 void set(Component& c, const std::string& name, double value) {
   Reason reason{};
-  if (!c.set_parameter(name, value, SetOrigin::deployment, reason))
-    throw std::invalid_argument(c.name() + "." + name + ": " + std::string(text_of(reason)));
+  if (!c.set_parameter(name, value, SetOrigin::deployment, reason)) {
+    // Range refusals already name component.parameter; cross-parameter ones may not.
+    const std::string why(text_of(reason)), qualified = c.name() + "." + name;
+    throw std::invalid_argument(why.starts_with(qualified) ? why : qualified + ": " + why);
+  }
 }
 
 // How far outside the zone an azimuth is (0 on its edge; negative inside).
@@ -180,6 +183,7 @@ Result run(const Options& o) {
       r.snapshots.push_back({static_cast<double>(tick.time_ns) * 1e-9 / 3600.0, frame.now, sky_now.sun_az_deg(), sky_now.sun_el_deg(),
                              view.lst_deg(), {view.track_ra_deg(), view.track_dec_deg()}});
     if (k % per_minute == 0) r.track_path.push_back({view.track_ra_deg(), view.track_dec_deg()});
+    if (k > 0 && k % per_hour == 0 && o.on_hour) o.on_hour(static_cast<double>(k / per_hour));
 
     // The ideal pointing follows the requests over the next frame.
     if (az_request.has_value()) rate_dps = az_request->rate_dps();

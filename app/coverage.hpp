@@ -6,6 +6,7 @@
 // Time and site come from a SkyClock component, as in the closed loop. Not real-time code.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -29,6 +30,8 @@ struct Options {
   // Other parameters of the ObservingModes component (science_el_every, sun_margin_deg, ...), set
   // before start like a deployment's; a refusal throws std::invalid_argument with its reason.
   std::vector<std::pair<std::string, double>> modes_parameters;
+  // Called once per simulated hour with the hours done, so that a long run can show progress.
+  std::function<void(double hours_done)> on_hour;
 };
 
 // Once an hour (and at the end): what the figure draws of that moment.

@@ -90,7 +90,8 @@ int preview_elevation(const std::vector<std::string>& argv) {
   }
   const double step_deg = args.number_in("--step", 0.05, 1e-4, to_deg - from_deg);
   const auto out = args.get("--out");
-  if (!out) throw cli::UsageError("--out DIR is required");
+  if (!out) throw cli::UsageError("--out DIR is required (where elevation.csv and elevation.png go)");
+  cli::make_output_dir("--out", *out);
 
   const int steps = std::max(1, static_cast<int>(std::ceil((to_deg - from_deg) / step_deg - 1e-9)));
   const auto& g = drive.geometry();

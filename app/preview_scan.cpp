@@ -183,7 +183,7 @@ ScanPreviewOptions parse(const std::vector<std::string>& argv) {
   if (!args.positional().empty()) throw cli::UsageError("unexpected argument '" + args.positional()[0] + "'");
   ScanPreviewOptions o;
   const auto out = args.get("--out");
-  if (!out || out->empty()) throw cli::UsageError("--out DIR is required (where profile.csv and profile.png go)");
+  if (!out) throw cli::UsageError("--out DIR is required (where profile.csv and profile.png go)");
   o.out_dir = *out;
   o.center_deg = args.number_in("--center", o.center_deg, -360.0, 360.0);
   o.amplitude_deg = args.number("--amplitude", o.amplitude_deg);
@@ -195,6 +195,7 @@ ScanPreviewOptions parse(const std::vector<std::string>& argv) {
   o.min_rate_dps = args.number_in("--min-rate", o.min_rate_dps, 0.001, 1.0);
   o.el_deg = args.number("--el", o.el_deg);
   o.step_deg = args.number_in("--step", o.step_deg, 1e-4, 1.0);
+  cli::make_output_dir("--out", o.out_dir);
   return o;
 }
 
