@@ -20,3 +20,11 @@ target_compile_definitions(launcher_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_S
 target_link_libraries(launcher_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(launcher_test gondola)
 gtest_discover_tests(launcher_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS integration RUN_SERIAL TRUE)
+
+# The command line's answers to bad input (exit status 2 and the message), running build/gondola.
+add_executable(cli_errors_test cli_errors_test.cpp)
+gondola_target_defaults(cli_errors_test)
+target_compile_definitions(cli_errors_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GONDOLA_BIN="$<TARGET_FILE:gondola>")
+target_link_libraries(cli_errors_test PRIVATE GTest::gmock GTest::gtest_main)
+add_dependencies(cli_errors_test gondola)
+gtest_discover_tests(cli_errors_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS integration)

@@ -1,0 +1,147 @@
+// The command line as an operator mistypes it: each bad input gives exit status 2 and one line
+// naming the option, what was typed and what would be right, before any work starts (no run,
+// no DDS, no file written). Every command here ends at argument checking, so the suite is quick.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const std::string kSource = GONDOLA_SOURCE_DIR;
+const std::string kGondola = GONDOLA_BIN;
+
+struct Result {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Result gondola(const std::string& args) {
+  Result r;
+  FILE* p = popen(("cd " + kSource + " && " + kGondola + " " + args + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  const int w = pclose(p);
+  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
+  return r;
+}
+
+// What no message to an operator may contain: a C++ library's words instead of ours.
+auto NoLibraryText() {
+  return AllOf(Not(HasSubstr("terminate")), Not(HasSubstr("basic_string")), Not(HasSubstr("stoi")),
+               Not(HasSubstr("filesystem error")));
+}
+
+TEST(CliErrors, ANumberTooLargeForItsTypeIsRefusedNotWrappedRound) {
+  // 4294967297 = 2^32 + 1 once read as domain 1; 4294968896 = 2^32 + 1600 as a 1600 px figure.
+  Result r = gondola("run deploy/sim.xml --realtime --duration 0.1 --domain 4294967297");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--domain 4294967297: expected a whole number in 0..232"));
+  r = gondola("coverage --out /tmp/cli-errors-test --hours 0.01 --width 4294968896");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--width 4294968896: expected a whole number in 200..8000"));
+  r = gondola("coverage --out /tmp/cli-errors-test --hours 0.01 --nside 99999999999999999999");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--nside 99999999999999999999: too large a number"));
+  r = gondola("bench timing --seconds 0.1 --priority 4294967376");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--priority 4294967376: expected a whole number in 1..99"));
+}
+
+TEST(CliErrors, OutOfRangeIntegersNameTheRange) {
+  Result r = gondola("bench timing --seconds 0.1 --cpu 4096");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--cpu 4096: expected a whole number in -1.."));
+  r = gondola("topic echo plant.pointing --count -1 --domain 9");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--count -1: expected a whole number in 0.."));
+}
+
+TEST(CliErrors, AnOptionGivenTwiceIsRefused) {
+  const Result r = gondola("cmd mode stop --to modes --to pivot --domain 9");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--to is given twice (modes and pivot); give it once"));
+}
+
+TEST(CliErrors, AnOutputDirectoryThatCannotBeMadeIsRefusedBeforeTheWork) {
+  // /proc accepts no new directory, even for root. A full-day coverage run would take minutes:
+  // refused at once, with the option named, rather than failing on its first file at the end.
+  for (const std::string command : {"run deploy/sim.xml --duration 0.1 --quiet", "coverage --hours 24",
+                                    "preview scan", "preview elevation"}) {
+    const Result r = gondola(command + " --out /proc/gondola-cli-test");
+    EXPECT_EQ(r.status, 2) << command << ": " << r.out;
+    EXPECT_THAT(r.out, HasSubstr("--out /proc/gondola-cli-test: cannot create the directory")) << command;
+    EXPECT_THAT(r.out, NoLibraryText()) << command;
+  }
+}
+
+TEST(CliErrors, AnEmptyOutputDirectoryIsRefusedNotTakenForTheRoot) {
+  // `--out ""` once wrote /elevation.csv.
+  for (const std::string command : {"preview elevation", "preview scan", "coverage --hours 0.01", "run deploy/sim.xml"}) {
+    const Result r = gondola(command + " --out ''");
+    EXPECT_EQ(r.status, 2) << command << ": " << r.out;
+    EXPECT_THAT(r.out, HasSubstr("--out needs a directory name")) << command;
+  }
+}
+
+TEST(CliErrors, RealTimeOptionsOnSimulatedTimeAreRefusedNotIgnored) {
+  Result r = gondola("run deploy/sim.xml --duration 0.1 --domain 5");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--domain applies to real time only: add --realtime"));
+  r = gondola("run deploy/sim.xml --duration 0.1 --no-dds");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--no-dds applies to real time only"));
+}
+
+TEST(CliErrors, RunHelpListsTheScenarios) {
+  const Result r = gondola("run --help");
+  EXPECT_EQ(r.status, 0) << r.out;
+  for (const auto& e : std::filesystem::directory_iterator(kSource + "/sim/scenarios")) {
+    if (e.path().extension() != ".xml") continue;
+    EXPECT_THAT(r.out, HasSubstr("    " + e.path().stem().string() + " "));
+  }
+}
+
+TEST(CliErrors, HelpAfterTheSubcommandIsHelpNotAnUnknownOption) {
+  const Result r = gondola("topic echo --help");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("usage: gondola topic list"));
+  EXPECT_THAT(r.out, Not(HasSubstr("unknown option")));
+}
+
+TEST(CliErrors, RangeMessagesShowTheRangeAsWritten) {
+  Result r = gondola("sky --lat -77.85 --lon 166.67 --utc 2015-01-02T00:00:00Z --radec 10 -100");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--radec DEC -100: expected a number in -90..90\n"));
+  r = gondola("coverage --out /tmp/cli-errors-test --hours 0.01 --box 0 -100 0 0 0 0 0 0");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--box DEC1 -100: expected a number in -90..90\n"));
+}
+
+TEST(CliErrors, AComponentParameterRefusalNamesItOnce) {
+  const Result r = gondola("coverage --out /tmp/cli-errors-test --hours 0.01 --nside 16 --el-every 0");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("gondola coverage: modes.science_el_every: 0 is out of range"));
+  EXPECT_THAT(r.out, Not(HasSubstr("modes.science_el_every: modes.science_el_every")));
+}
+
+TEST(CliErrors, CoverageShowsItsProgressEachSimulatedHour) {
+  // Two simulated hours at the lowest frame rate and resolution: a few seconds of CPU.
+  const Result r = gondola("coverage --out /tmp/cli-errors-test --hours 2 --rate 1 --nside 1 --width 200");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("simulated 1 / 2 h"));
+  EXPECT_THAT(r.out, HasSubstr("simulated 2 / 2 h"));
+  EXPECT_TRUE(std::filesystem::exists("/tmp/cli-errors-test/coverage.json"));
+}
+
+}  // namespace
