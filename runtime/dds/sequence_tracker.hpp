@@ -39,6 +39,7 @@ class SequenceTracker {
       s.restart = true;
     } else {
       s.duplicate = true;
+      return s;  // an old sample: the writer's position stays at its newest, or the next would look lost
     }
     w->last_seq = seq;
     return s;

@@ -229,6 +229,23 @@ TEST(RateMeter, EachWriterHasItsOwnSequence) {
   EXPECT_EQ(m.total(4).lost, 1u);
 }
 
+TEST(SequenceTracker, AStaleDuplicateDoesNotMakeTheNextSampleLookLost) {
+  // seq 1..10 in order, then an old copy of 5 (a duplicate), then 11: nothing was lost. Had the
+  // duplicate moved the writer's position back to 5, 11 would count 6..10 as five lost samples.
+  const unsigned char writer[16] = {1};
+  SequenceTracker t;
+  uint64_t lost = 0, duplicates = 0;
+  for (uint64_t seq : {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 5, 11}) {
+    const SequenceTracker::Step s = t.observe(writer, sizeof writer, seq);
+    lost += s.lost;
+    duplicates += s.duplicate ? 1 : 0;
+  }
+  EXPECT_EQ(lost, 0u);
+  EXPECT_EQ(duplicates, 1u);
+  // A real gap after the duplicate is still counted from the newest sample: 11 -> 14 lost 2.
+  EXPECT_EQ(t.observe(writer, sizeof writer, 14).lost, 2u);
+}
+
 // ---- Against real DDS ----------------------------------------------------------------------------
 
 // A test writer of GyroSample on its own participant, writing from a thread until destroyed.
