@@ -77,6 +77,14 @@ bool scan_meets_sun(const ScanShape& shape, double overshoot_deg, const SunZone&
   return arc_in_zone_deg(sun, shape.center_deg - half_width, +1, 2.0 * half_width) > 0.0;
 }
 
+bool approach_meets_sun(const ScanShape& shape, double overshoot_deg, double az_deg, const SunZone& sun) {
+  const double x = wrap_180(az_deg - shape.center_deg);
+  const double band_edge = shape.amplitude_deg + overshoot_deg;
+  if (std::abs(x) <= band_edge) return false;  // already in the scan's range (checked on its own)
+  const int direction = x > 0.0 ? -1 : +1;     // sine_scan_law's way back
+  return arc_in_zone_deg(sun, az_deg, direction, std::abs(x) - band_edge) > 0.0;
+}
+
 bool check_goto(const msg::ModeCommand& c, const ModeSettings& s, const SunZone* sun, Reason& r) {
   if (!check_az("az_deg", c.az_deg(), r) || !check_el("el_deg", c.el_deg(), s, r)) return false;
   const double accel = c.accel_dps2();

@@ -24,5 +24,8 @@ ScanShape scan_shape(const msg::ModeCommand& c);
 
 // The azimuth a scan may sweep, overshoot band included, crosses the sun's zone.
 bool scan_meets_sun(const ScanShape& shape, double overshoot_deg, const SunZone& sun);
+// The way the scan law takes from `az_deg` to the scan's overshoot band (the short way round, not
+// a sun-safe route) passes through the sun's zone, or starts inside it. False inside the band.
+bool approach_meets_sun(const ScanShape& shape, double overshoot_deg, double az_deg, const SunZone& sun);
 
 }  // namespace gondola::modes

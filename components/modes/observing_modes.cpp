@@ -283,6 +283,11 @@ void ObservingModes::handle(const msg::ModeCommand& c, const Measured& m, const 
       ok = check_goto(c, settings_, sun, r);
     } else {
       ok = check_sine_scan(c, settings_, sun, r);
+      if (ok && sun && approach_meets_sun(scan_shape(c), settings_.overshoot_deg, m.az_deg, *sun)) {
+        ok = false;
+        format_text(r, "the scan law's way from az %.1f to the scan passes the sun zone %.1f..%.1f deg: goto first",
+                    m.az_deg, wrap_360(sun->first_deg()), wrap_360(sun->last_deg()));
+      }
     }
   } else if (mode == code(ObservingMode::science_scan)) {
     if (!m.valid) {

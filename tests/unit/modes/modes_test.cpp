@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -440,6 +441,73 @@ TEST(ObservingModes, ScanCrossingTheSunIsRefusedAndARunningOneStopsWhenTheSunArr
   EXPECT_EQ(rig.modes.mode(), ObservingMode::stop);
   EXPECT_DOUBLE_EQ(rig.az->rate_dps(), 0.0);
   EXPECT_NE(rig.status_text().find("scan range met the sun zone"), std::string::npos) << rig.status_text();
+}
+
+TEST(ObservingModes, SineScanWhoseWayThereCrossesTheSunIsRefused) {
+  // A scan starting away from its range goes there by the law's way back (the short way round),
+  // not by a sun-safe route: with the sun zone between the gondola and the range, it would sweep
+  // the boresight through the sun. Such a scan is refused (goto there first).
+  Rig rig;
+  rig.set("latency_frames", 0.0);
+  rig.sun_az_deg = 101.0;  // forbidden (11, 171); the range -10.15 .. 10.15 is clear of it
+  rig.step(175.0, 40.0, 0.0);
+  rig.send(scan_command(1, 0.0, 10.0, 0.8, 40.0));
+  rig.step(175.0, 40.0, 0.0);
+  const msg::CommandAck ack = rig.last_ack();
+  EXPECT_FALSE(ack.accepted());
+  EXPECT_NE(std::string(text_of(ack.reason())).find("sun zone"), std::string::npos) << text_of(ack.reason());
+  EXPECT_EQ(rig.modes.mode(), ObservingMode::stop);
+  EXPECT_DOUBLE_EQ(rig.az->rate_dps(), 0.0);
+  // Inside the zone, every way out passes the sun: refused too.
+  rig.send(scan_command(2, 0.0, 10.0, 0.8, 40.0));
+  rig.step(90.0, 40.0, 0.0);
+  EXPECT_FALSE(rig.last_ack().accepted());
+  EXPECT_EQ(rig.modes.mode(), ObservingMode::stop);
+  // From the other side the way back (+az, 300 -> 349.85) is clear: accepted.
+  rig.send(scan_command(3, 0.0, 10.0, 0.8, 40.0));
+  rig.step(300.0, 40.0, 0.0);
+  EXPECT_TRUE(rig.last_ack().accepted()) << text_of(rig.last_ack().reason());
+  EXPECT_EQ(rig.modes.mode(), ObservingMode::sine_scan);
+  EXPECT_GT(rig.az->rate_dps(), 0.0);
+}
+
+TEST(ObservingModes, NonFinitePointingOrSkyNeverReachesTheRequests) {
+  const double bad[] = {std::nan(""), std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  const msg::ModeCommand commands[] = {stop_command(1), goto_command(2, 200.0, 35.0),
+                                       scan_command(3, 100.0, 20.0, 0.8, 35.0)};
+  for (const msg::ModeCommand& c : commands) {
+    for (double b : bad) {
+      for (int field = 0; field < 4; ++field) {
+        Rig rig;
+        rig.sun_az_deg = 300.0;
+        rig.step(100.0, 35.0, 0.0);
+        rig.send(c);
+        rig.step(100.0, 35.0, 0.0);
+        ASSERT_TRUE(rig.last_ack().accepted());
+        for (int i = 0; i < 5; ++i) {
+          double az = 100.0 + 0.01 * i, el = 35.0, rate = 1.0;
+          if (field == 0) az = b;
+          if (field == 1) el = b;
+          if (field == 2) rate = b;
+          if (field == 3) rig.sun_az_deg = b;  // a sky sample with a non-finite sun
+          rig.step(az, el, rate);
+          ASSERT_TRUE(std::isfinite(rig.az->rate_dps())) << "mode " << int{c.mode()} << " field " << field;
+          ASSERT_TRUE(std::isfinite(rig.az->accel_dps2())) << "mode " << int{c.mode()} << " field " << field;
+          ASSERT_TRUE(rig.el.has_value());
+          ASSERT_TRUE(std::isfinite(rig.el->angle_deg())) << "mode " << int{c.mode()} << " field " << field;
+          if (field < 3) {
+            EXPECT_DOUBLE_EQ(rig.az->rate_dps(), 0.0);  // no valid solution: rate 0
+          }
+        }
+        for (std::size_t id = 0; id < rig.modes.events().kinds(); ++id) {
+          if (rig.modes.events().key(static_cast<EventLog::Id>(id)) == "non_finite_request") {
+            EXPECT_EQ(rig.modes.events().total(static_cast<EventLog::Id>(id)), 0u);  // caught before the last guard
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST(ObservingModes, WithoutPointingTheRateRequestIsZeroAndTheModeResumes) {
