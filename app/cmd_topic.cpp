@@ -74,7 +74,7 @@ int topic_list(const std::vector<std::string>& argv) {
 
 int topic_echo(const std::vector<std::string>& argv) {
   cli::Args args(argv, {}, {"--domain", "--count", "--seconds", "--discovery"});
-  if (args.positional().size() != 1) throw cli::UsageError("expected one topic name, e.g. plant.gyro");
+  if (args.positional().size() != 1) throw cli::UsageError("expected one topic name, e.g. plant.pointing (gondola topic list shows them)");
   const int domain = tool_domain(args);
   const long count = args.integer_in("--count", 0, 0, 1'000'000'000);  // 0: no limit
   const double seconds = args.number_in("--seconds", 0.0, 0.0, 1e7);
@@ -121,7 +121,7 @@ void print_rate(const char* label, const dds::RateSummary& r) {
 
 int topic_hz(const std::vector<std::string>& argv) {
   cli::Args args(argv, {}, {"--domain", "--seconds", "--discovery"});
-  if (args.positional().size() != 1) throw cli::UsageError("expected one topic name, e.g. plant.gyro");
+  if (args.positional().size() != 1) throw cli::UsageError("expected one topic name, e.g. plant.pointing (gondola topic list shows them)");
   const int domain = tool_domain(args);
   const double seconds = args.number_in("--seconds", 0.0, 0.0, 1e7);
   const double discovery_s = args.number_in("--discovery", 5.0, 0.1, 600.0);
