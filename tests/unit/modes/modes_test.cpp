@@ -82,6 +82,13 @@ struct Rig {
     }
     modes.step(tick);
   }
+  // One frame on which no new pointing solution (or sky sample) arrives.
+  void step_silent() {
+    tick.time_ns = static_cast<int64_t>(std::llround(static_cast<double>(k) * 1e9 / 120.0));
+    tick.index = k++;
+    h.at(tick);
+    modes.step(tick);
+  }
   void send(const msg::ModeCommand& c) {
     h.at(tick);
     command.write(c);
@@ -530,6 +537,29 @@ TEST(ObservingModes, WithoutPointingTheRateRequestIsZeroAndTheModeResumes) {
   rig.send(goto_command(4, 10.0, 40.0));
   rig.step(0.0, 40.0, 6.0, false);
   EXPECT_FALSE(rig.last_ack().accepted());
+}
+
+TEST(ObservingModes, StalePointingDropsTheRateToZeroAndTheScanResumesWhenItReturns) {
+  Rig rig;
+  rig.set("latency_frames", 0.0);
+  rig.step(0.0, 40.0, 6.0);
+  rig.send(scan_command(1, 0.0, 45.0, 0.8, 40.0));
+  rig.step(0.0, 40.0, 6.0);
+  ASSERT_TRUE(rig.last_ack().accepted());
+  EXPECT_DOUBLE_EQ(rig.az->rate_dps(), 6.0);
+  // 100 ms (12 frames) without a solution is still good; the 13th frame is not.
+  for (int i = 0; i < 12; ++i) {
+    rig.step_silent();
+    EXPECT_DOUBLE_EQ(rig.az->rate_dps(), 6.0) << i;
+  }
+  rig.step_silent();
+  EXPECT_DOUBLE_EQ(rig.az->rate_dps(), 0.0);
+  EXPECT_FALSE(rig.az->feedforward_allowed());
+  EXPECT_TRUE(std::isfinite(rig.el->angle_deg()));
+  EXPECT_DOUBLE_EQ(rig.el->angle_deg(), 40.0);  // the elevation request holds
+  EXPECT_EQ(rig.modes.mode(), ObservingMode::sine_scan);
+  rig.step(0.0, 40.0, 6.0);
+  EXPECT_DOUBLE_EQ(rig.az->rate_dps(), 6.0);
 }
 
 TEST(ObservingModes, ParameterCrossChecks) {
