@@ -23,7 +23,9 @@ class TickChecker final : public Component {
   void on_step(const Tick& t) override {
     if (t.time_ns != rate_.release_ns(t.index)) ++bad_time;
     if (steps > 0 && t.index <= last_index) ++non_increasing;
-    if (steps > 0) skipped += t.index - last_index - 1;
+    // Releases before the first step count too: a thread that starts late (a loaded machine, the
+    // VM paused) skips release 0 and counts it as a slip.
+    skipped += t.index - (steps > 0 ? last_index + 1 : 0);
     last_index = t.index;
     ++steps;
   }
