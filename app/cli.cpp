@@ -20,11 +20,17 @@ std::string range_text(double lo, double hi) {
 
 }  // namespace
 
-double number_in_range(const std::string& option, const std::string& text, double lo, double hi) {
+bool parse_finite(const std::string& text, double& x) {
+  // Decimal only: strtod would also take " 5" and 0x10 (16), which no operator means.
+  if (text.empty() || text.find_first_of("xX \t\n") != std::string::npos) return false;
   char* end = nullptr;
-  const double x = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(x))
-    throw UsageError(option + " " + text + ": expected a finite number in " + range_text(lo, hi));
+  x = std::strtod(text.c_str(), &end);
+  return *end == '\0' && std::isfinite(x);
+}
+
+double number_in_range(const std::string& option, const std::string& text, double lo, double hi) {
+  double x = 0.0;
+  if (!parse_finite(text, x)) throw UsageError(option + " " + text + ": expected a finite number in " + range_text(lo, hi));
   if (x < lo || x > hi) throw UsageError(option + " " + text + ": expected a number in " + range_text(lo, hi));
   return x;
 }
@@ -99,9 +105,8 @@ std::string Args::get_or(const std::string& name, const std::string& fallback) c
 double Args::number(const std::string& name, double fallback) const {
   auto v = get(name);
   if (!v) return fallback;
-  char* end = nullptr;
-  const double x = std::strtod(v->c_str(), &end);
-  if (v->empty() || *end != '\0' || !std::isfinite(x)) throw UsageError(name + " " + *v + ": expected a finite number");
+  double x = 0.0;
+  if (!parse_finite(*v, x)) throw UsageError(name + " " + *v + ": expected a finite number");
   return x;
 }
 

@@ -14,6 +14,9 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A finite decimal number (no hex, no blanks), the whole of `text`; false otherwise.
+bool parse_finite(const std::string& text, double& x);
+
 // `text`, the value of `option` (or a value's label, "--box DEC1"), as a finite number in lo..hi;
 // otherwise a UsageError quoting the text as typed and the range expected.
 double number_in_range(const std::string& option, const std::string& text, double lo, double hi);

@@ -1,7 +1,5 @@
 // `gondola param set COMPONENT NAME VALUE`: a parameter command to a running deployment; the
 // owning process applies it between its task's steps and acknowledges with the value in force.
-#include <cmath>
-#include <cstdlib>
 #include <cstdio>
 
 #include "app/cli.hpp"
@@ -18,10 +16,8 @@ int cmd_param(const std::vector<std::string>& argv) {
   if (pos.size() != 4) throw cli::UsageError("expected: set COMPONENT NAME VALUE, e.g. set modes max_accel_dps2 0.9");
   if (pos[1].size() > 31 || pos[2].size() > 31)
     throw cli::UsageError("COMPONENT and NAME have at most 31 characters (ParameterSet, idl/system.idl)");
-  char* end = nullptr;
-  const double value = std::strtod(pos[3].c_str(), &end);
-  if (pos[3].empty() || *end != '\0' || !std::isfinite(value))
-    throw cli::UsageError("VALUE " + pos[3] + ": expected a finite number");
+  double value = 0.0;
+  if (!cli::parse_finite(pos[3], value)) throw cli::UsageError("VALUE " + pos[3] + ": expected a finite number");
   const double timeout_s = args.number_in("--timeout", 5.0, 0.1, 600.0);
   dds::Commander commander(tool_domain(args));
   const dds::CommandOutcome o = commander.set_parameter(pos[1], pos[2], value, timeout_s);

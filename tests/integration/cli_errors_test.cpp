@@ -67,6 +67,16 @@ TEST(CliErrors, OutOfRangeIntegersNameTheRange) {
   EXPECT_THAT(r.out, HasSubstr("--count -1: expected a whole number in 0.."));
 }
 
+TEST(CliErrors, NumbersAreDecimalOnly) {
+  // strtod alone reads 0x10 as 16 and skips leading blanks.
+  Result r = gondola("sky --lat 0x10 --lon 166.67 --utc 2015-01-02T00:00:00Z --sun");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--lat 0x10: expected a finite number in -90..90"));
+  r = gondola("param set modes max_accel_dps2 ' 0.5' --domain 9");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("VALUE  0.5: expected a finite number"));
+}
+
 TEST(CliErrors, AnOptionGivenTwiceIsRefused) {
   const Result r = gondola("cmd mode stop --to modes --to pivot --domain 9");
   EXPECT_EQ(r.status, 2) << r.out;
