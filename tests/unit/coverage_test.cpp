@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "app/coverage.hpp"
 #include "app/coverage_map.hpp"
@@ -123,6 +124,15 @@ TEST(Coverage, OptionsOutOfRangeAreRefusedNamingTheOption) {
   o = Options{};
   o.modes_parameters = {{"science_el_every", 0.0}};
   EXPECT_NE(refusal(o).find("modes.science_el_every"), std::string::npos) << refusal(o);
+  EXPECT_EQ(refusal(o).find("modes.science_el_every: modes.science_el_every"), std::string::npos) << refusal(o);
+}
+
+TEST(Coverage, ReportsEachSimulatedHourOnceInOrder) {
+  Options o = mcmurdo_january(3.0, 1.0, 1);  // 1 Hz and one pixel: only the hours matter here
+  std::vector<double> hours;
+  o.on_hour = [&hours](double h) { hours.push_back(h); };
+  run(o);
+  EXPECT_EQ(hours, (std::vector<double>{1.0, 2.0, 3.0}));
 }
 
 TEST(Mollweide, KnownPointsAndRoundTrip) {
