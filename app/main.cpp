@@ -20,6 +20,23 @@ void usage(FILE* to) {
   std::fprintf(to, "\n'gondola <command> --help' shows a command's options.\n");
 }
 
+// The synopsis of a command's help (its "usage:" line and their continuations, indented deeper
+// than the two spaces of the option lines): after an error the error stays in sight.
+std::string usage_lines(const char* help) {
+  std::string out, line;
+  for (const char* p = help;; ++p) {
+    if (*p != '\n' && *p != '\0') {
+      line += *p;
+      continue;
+    }
+    if (line.rfind("usage:", 0) != 0 && line.rfind("   ", 0) != 0) break;
+    out += line + '\n';
+    line.clear();
+    if (*p == '\0') break;
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,7 +57,8 @@ int main(int argc, char** argv) {
     try {
       return c.run(args);
     } catch (const gondola::cli::UsageError& e) {
-      std::fprintf(stderr, "gondola %s: %s\n%s\n", c.name, e.what(), c.help);
+      std::fprintf(stderr, "gondola %s: %s\n%s(all options: gondola %s --help)\n", c.name, e.what(),
+                   usage_lines(c.help).c_str(), c.name);
       return 2;
     } catch (const gondola::DeploymentError& e) {
       std::fprintf(stderr, "%s\n", e.what());

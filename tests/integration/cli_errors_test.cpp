@@ -6,6 +6,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -127,6 +128,16 @@ TEST(CliErrors, HelpAfterTheSubcommandIsHelpNotAnUnknownOption) {
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("usage: gondola topic list"));
   EXPECT_THAT(r.out, Not(HasSubstr("unknown option")));
+}
+
+TEST(CliErrors, AUsageErrorIsFollowedByTheSynopsisNotTheWholeHelp) {
+  // The whole help of `cmd` is 25 lines: the one line that says what was wrong scrolled away.
+  const Result r = gondola("cmd mode stop");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.out.rfind("gondola cmd: --to COMPONENT is required", 0), 0u) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("usage: gondola cmd mode"));
+  EXPECT_THAT(r.out, HasSubstr("(all options: gondola cmd --help)"));
+  EXPECT_LE(std::count(r.out.begin(), r.out.end(), '\n'), 6) << r.out;
 }
 
 TEST(CliErrors, RangeMessagesShowTheRangeAsWritten) {
