@@ -562,6 +562,57 @@ TEST(ObservingModes, StalePointingDropsTheRateToZeroAndTheScanResumesWhenItRetur
   EXPECT_DOUBLE_EQ(rig.az->rate_dps(), 6.0);
 }
 
+TEST(ObservingModes, ModeChangesMidScanStartTheNewModeCleanly) {
+  Rig rig;
+  rig.set("latency_frames", 0.0);
+  msg::ModeCommand c = scan_command(1, 0.0, 45.0, 0.8, 40.0);
+  c.el_step_deg(0.3);
+  c.el_step_every(1);
+  rig.step(-45.0, 40.0, 0.0);
+  rig.send(c);
+  rig.step(-45.0, 40.0, 0.0);
+  ASSERT_TRUE(rig.last_ack().accepted());
+  // Into the right turn-around window (|x| >= 44): a step, and one half-scan at the reversal.
+  rig.step(30.0, 40.0, 4.0);
+  rig.step(44.5, 40.0, 1.0);
+  EXPECT_DOUBLE_EQ(rig.el->angle_deg(), 40.3);
+  rig.step(45.1, 40.0, -0.05);
+  EXPECT_EQ(rig.status->half_scans(), 1u);
+  EXPECT_EQ(rig.status->region(), static_cast<uint8_t>(ScanRegion::right_turn));
+  // A new, narrower scan while in the turn-around: the new law at once (beyond its right end:
+  // back at the capped way-back rate, no feed-forward), no step for the window it starts in, the
+  // new elevation, the counts from 0.
+  msg::ModeCommand narrow = scan_command(2, 0.0, 30.0, 0.8, 35.0);
+  narrow.el_step_deg(0.3);
+  narrow.el_step_every(1);
+  rig.send(narrow);
+  rig.step(45.1, 40.0, -0.05);
+  ASSERT_TRUE(rig.last_ack().accepted());
+  EXPECT_EQ(rig.status->region(), static_cast<uint8_t>(ScanRegion::beyond_right));
+  EXPECT_NEAR(rig.az->rate_dps(), -std::min(std::sqrt(2 * 0.8 * (45.1 - 30.15)) + 0.05, std::sqrt(0.8 * 30.0)), 1e-9);
+  EXPECT_FALSE(rig.az->feedforward_allowed());
+  EXPECT_DOUBLE_EQ(rig.el->angle_deg(), 35.0);
+  EXPECT_EQ(rig.status->half_scans(), 0u);
+  EXPECT_EQ(rig.status->el_steps(), 0u);
+  rig.step(29.5, 35.0, -1.0);  // still in the new right window: no step
+  EXPECT_DOUBLE_EQ(rig.el->angle_deg(), 35.0);
+  // Scan -> goto -> scan: the goto's elevation, then the scan's, each mode from its own start.
+  rig.send(goto_command(3, 100.0, 30.0));
+  rig.step(29.5, 35.0, -1.0);
+  ASSERT_TRUE(rig.last_ack().accepted());
+  EXPECT_EQ(rig.modes.mode(), ObservingMode::goto_position);
+  EXPECT_GT(rig.az->rate_dps(), 0.0);
+  EXPECT_DOUBLE_EQ(rig.el->angle_deg(), 30.0);
+  EXPECT_EQ(rig.status->half_scans(), 0u);
+  rig.send(scan_command(4, 100.0, 20.0, 0.8, 45.0));
+  rig.step(95.0, 30.0, 2.0);
+  ASSERT_TRUE(rig.last_ack().accepted());
+  EXPECT_EQ(rig.modes.mode(), ObservingMode::sine_scan);
+  EXPECT_NEAR(rig.az->rate_dps(), 4.0 * std::sqrt(1.0 - 0.25 * 0.25), 1e-9);  // u = -5/20, moving right
+  EXPECT_DOUBLE_EQ(rig.el->angle_deg(), 45.0);
+  EXPECT_EQ(rig.status->half_scans(), 0u);
+}
+
 TEST(ObservingModes, ParameterCrossChecks) {
   Rig rig;
   Reason r{};
