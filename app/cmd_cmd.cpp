@@ -11,19 +11,22 @@
 namespace gondola::app {
 namespace {
 
-// ObservingMode codes (idl/modes.idl) and the options each mode takes.
+// ObservingMode codes (idl/modes.idl), the options each mode takes and those it needs: a goto
+// without --az would otherwise go to azimuth 0, the default of the message field.
 struct ModeSpec {
   uint8_t code;
   std::set<std::string> options;
+  std::set<std::string> required;
 };
 const std::map<std::string, ModeSpec>& mode_specs() {
   static const std::map<std::string, ModeSpec> specs = {
-      {"stop", {0, {}}},
-      {"goto", {1, {"--az", "--el", "--accel"}}},
+      {"stop", {0, {}, {}}},
+      {"goto", {1, {"--az", "--el", "--accel"}, {"--az", "--el"}}},
       {"sine_scan",
-       {2, {"--center", "--amplitude", "--accel", "--el", "--el-step", "--el-step-every", "--el-step-count"}}},
+       {2, {"--center", "--amplitude", "--accel", "--el", "--el-step", "--el-step-every", "--el-step-count"},
+        {"--center", "--amplitude", "--accel", "--el"}}},
       // The sky box, elevations and step size are ObservingModes parameters (components/modes/README.md).
-      {"science_scan", {3, {"--accel", "--el-step-every"}}},
+      {"science_scan", {3, {"--accel", "--el-step-every"}, {}}},
   };
   return specs;
 }
@@ -38,9 +41,7 @@ std::string required_target(const cli::Args& args) {
 }
 
 uint32_t count_option(const cli::Args& args, const std::string& name) {
-  const long v = args.integer(name, 0);
-  if (v < 0 || v > 1'000'000) throw cli::UsageError(name + " " + std::to_string(v) + ": expected 0..1000000");
-  return static_cast<uint32_t>(v);
+  return static_cast<uint32_t>(args.integer_in(name, 0, 0, 1'000'000));
 }
 
 int cmd_mode(const std::vector<std::string>& argv) {
@@ -53,6 +54,12 @@ int cmd_mode(const std::vector<std::string>& argv) {
   if (spec == mode_specs().end()) throw cli::UsageError("unknown mode " + mode + "; expected stop, goto, sine_scan or science_scan");
   for (const auto& o : kModeOptions)
     if (args.get(o) && !spec->second.options.count(o)) throw cli::UsageError(o + " does not apply to mode " + mode);
+  for (const auto& o : spec->second.required) {
+    if (args.get(o)) continue;
+    std::string all;
+    for (const auto& r : spec->second.required) all += " " + r + " V";
+    throw cli::UsageError("mode " + mode + " needs " + o + " (its required options:" + all + ")");
+  }
 
   msg::ModeCommand c;
   c.mode(spec->second.code);

@@ -78,6 +78,16 @@ TEST(CliErrors, NumbersAreDecimalOnly) {
   EXPECT_THAT(r.out, HasSubstr("VALUE  0.5: expected a finite number"));
 }
 
+TEST(CliErrors, AModeWithoutItsRequiredOptionsIsRefusedNotSentWithZeros) {
+  // A goto without --az was sent as a goto to azimuth 0 (the message field's default).
+  Result r = gondola("cmd mode goto --el 40 --to modes --domain 9");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("mode goto needs --az (its required options: --az V --el V)"));
+  r = gondola("cmd mode sine_scan --center 225 --amplitude 45 --el 35 --to modes --domain 9");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("mode sine_scan needs --accel"));
+}
+
 TEST(CliErrors, AnOptionGivenTwiceIsRefused) {
   const Result r = gondola("cmd mode stop --to modes --to pivot --domain 9");
   EXPECT_EQ(r.status, 2) << r.out;
