@@ -413,6 +413,37 @@ TEST(PivotLoop, MissingOrStaleRwStateHoldsTheDacAtZero) {
   EXPECT_EQ(event_total(r.pivot, "input_stale"), 1u);
 }
 
+TEST(PivotLoop, StaleAzLoopHoldsTheDacAtZeroAndAStaleRequestOnlyDropsTheFeedForward) {
+  Rig r;
+  r.set("g_1", 2);
+  r.set("g_3", 10);
+  r.pivot.start();
+  r.step({100.0, 0, 0.0, 3.0, 0.0, true});
+  ASSERT_EQ(r.dac(), 200 - 30);
+  ASSERT_TRUE(r.tm->feedforward_active());
+  // The rate request stops (the RW state and az loop go on): after 50 ms, E3 without -g_3*w_req.
+  for (int k = 0; k < 7; ++k) {
+    const Tick t = r.next();
+    r.write({100.0, 0, 0.0, 3.0, 0.0, true}, false);
+    r.pivot.step(t);
+  }
+  EXPECT_EQ(r.dac(), 200);
+  EXPECT_FALSE(r.tm->feedforward_active());
+  EXPECT_EQ(r.tm->fault(), 0);
+  // The az loop telemetry (Pi_RW) stops: after 50 ms the DAC is held at 0.
+  for (int k = 0; k < 7; ++k) {
+    const Tick t = r.next();
+    msg::RwState s;
+    s.speed_dps(100.0);
+    r.rw.write(s);
+    r.pivot.step(t);
+  }
+  EXPECT_EQ(r.dac(), 0);
+  EXPECT_EQ(r.tm->fault(), static_cast<uint8_t>(PivotFault::stale));
+  r.step({100.0, 0, 0.0, 3.0, 0.0, true});
+  EXPECT_EQ(r.dac(), 200 - 30);
+}
+
 TEST(PivotLoop, DisabledHoldsTheDacAtZero) {
   Rig r;
   r.set("g_1", 2);
