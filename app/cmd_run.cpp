@@ -46,7 +46,8 @@ std::string scenarios_help() {
 
 int cmd_run(const std::vector<std::string>& argv) {
   cli::Args args(argv, {"--realtime", "--quiet", "--no-dds"}, {"--duration", "--out", "--process", "--domain", "--scenario"});
-  if (args.positional().size() != 1) throw cli::UsageError("expected one deployment file");
+  if (args.positional().size() != 1 || args.positional()[0].empty())
+    throw cli::UsageError("expected one deployment file, e.g. deploy/sim.xml");
   RunOptions o;
   o.deployment_file = args.positional()[0];
   if (args.get("--duration")) o.duration_s = args.number_in("--duration", 10.0, 1e-6, 1e7);
@@ -73,7 +74,8 @@ int cmd_run(const std::vector<std::string>& argv) {
 
 int cmd_check(const std::vector<std::string>& argv) {
   cli::Args args(argv, {}, {});
-  if (args.positional().size() != 1) throw cli::UsageError("expected one deployment file");
+  if (args.positional().size() != 1 || args.positional()[0].empty())
+    throw cli::UsageError("expected one deployment file, e.g. deploy/sim.xml");
   const DeploymentSpec spec = load_checked_deployment(args.positional()[0], all_components());
   std::printf("ok: %s (%zu processes, %zu connections)\n", spec.file.c_str(), spec.processes.size(),
               spec.connections.size());

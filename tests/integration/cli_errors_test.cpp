@@ -88,6 +88,14 @@ TEST(CliErrors, AModeWithoutItsRequiredOptionsIsRefusedNotSentWithZeros) {
   EXPECT_THAT(r.out, HasSubstr("mode sine_scan needs --accel"));
 }
 
+TEST(CliErrors, AnEmptyDeploymentNameIsAUsageError) {
+  for (const std::string command : {"run ''", "check ''"}) {
+    const Result r = gondola(command);
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("expected one deployment file, e.g. deploy/sim.xml")) << command;
+  }
+}
+
 TEST(CliErrors, AnOptionGivenTwiceIsRefused) {
   const Result r = gondola("cmd mode stop --to modes --to pivot --domain 9");
   EXPECT_EQ(r.status, 2) << r.out;
