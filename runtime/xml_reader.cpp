@@ -4,12 +4,16 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace gondola {
 
 std::string read_text_file(const std::string& path, const char* what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw DeploymentError(Where{path, 0, ""}, std::string("is a directory; expected the ") + what + " file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DeploymentError(Where{path, 0, ""}, std::string("cannot read the ") + what + " file (does it exist?)");
   std::stringstream ss;
@@ -23,6 +27,8 @@ XmlDocument::XmlDocument(const std::string& text, const std::string& file_name) 
     int line = 0;
     std::string message;
   } first;
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw DeploymentError(Where{file_name, 0, ""}, "the file is empty; expected an XML document");
   xmlSetStructuredErrorFunc(&first, [](void* ctx, XmlErrorPtr e) {
     auto* f = static_cast<FirstError*>(ctx);
     if (f->message.empty() && e && e->message) *f = FirstError{e->line, e->message};

@@ -4,6 +4,10 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "components/signal/signal.hpp"
 #include "runtime/assembly.hpp"
@@ -187,6 +191,30 @@ TEST(Deployment, UnknownProcessIsRefusedWithTheKnownOnes) {
 
 TEST(Deployment, AMissingFileSaysSo) {
   EXPECT_THROW(load_deployment("/nonexistent/deploy.xml"), DeploymentError);
+}
+
+// What the operator gave instead of a deployment file is named as such, not as "unreadable XML".
+TEST(Deployment, AnEmptyFileOrADirectorySaysWhatItIs) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("gondola-deployment-test-" + std::to_string(getpid()));
+  fs::create_directories(dir / "a_directory.xml");
+  std::ofstream(dir / "empty.xml").close();
+  std::ofstream(dir / "blank.xml") << "  \n\t\n";
+  auto problem_of = [](const fs::path& p) {
+    try {
+      load_deployment(p.string());
+    } catch (const DeploymentError& e) {
+      return e.problems().front().where.str() + ": " + e.problems().front().message;
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(problem_of(dir / "empty.xml"),
+            (dir / "empty.xml").string() + ": the file is empty; expected an XML document");
+  EXPECT_EQ(problem_of(dir / "blank.xml"),
+            (dir / "blank.xml").string() + ": the file is empty; expected an XML document");
+  EXPECT_EQ(problem_of(dir / "a_directory.xml"),
+            (dir / "a_directory.xml").string() + ": is a directory; expected the deployment file");
+  fs::remove_all(dir);
 }
 
 }  // namespace
