@@ -51,8 +51,9 @@ int cmd_launch(const std::vector<std::string>& argv) {
   o.deployment_file = args.positional()[0];
   if (args.get("--duration")) o.duration_s = args.number_in("--duration", 60, 0.1, 1e7);
   o.host = args.get_or("--host", "");
-  o.domain = static_cast<int>(args.integer("--domain", -1));
-  if (o.domain < -1 || o.domain > 232) throw cli::UsageError("--domain must be a DDS domain id in 0..232");
+  const long domain = args.integer("--domain", -1);  // range-checked before the narrowing to int
+  if (domain < -1 || domain > 232) throw cli::UsageError("--domain must be a DDS domain id in 0..232");
+  o.domain = static_cast<int>(domain);
   o.scenario = args.get_or("--scenario", "");
   o.quiet = args.flag("--quiet");
   o.stop_timeout_s = args.number_in("--stop-timeout", 5, 0.1, 600);

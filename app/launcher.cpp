@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/cli.hpp"
 #include "app/deployment_check.hpp"
 #include "app/registry_all.hpp"
 #include "app/report_json.hpp"
@@ -203,7 +204,10 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
                                                          : "; hosts named by <process host=...>: " + known));
   }
   const int domain = options.domain >= 0 ? options.domain : spec.domain;
-  std::filesystem::create_directories(options.out_dir);
+  std::error_code out_error;
+  std::filesystem::create_directories(options.out_dir, out_error);
+  if (out_error)
+    throw cli::UsageError("--out " + options.out_dir + ": cannot create the directory (" + out_error.message() + ")");
 
   install_stop_handlers();
   signal(SIGPIPE, SIG_IGN);

@@ -141,5 +141,22 @@ TEST(GondolaCheck, EveryCommandExitsTwoOnABrokenDeploymentBeforeStartingAnything
   fs::remove_all(out);
 }
 
+// A launch option it cannot honour is a usage error (exit 2) before any process starts, never a
+// run on another DDS domain than asked (4294967296 is 0 in an int) nor a C++ exception's text.
+TEST(GondolaLaunch, RefusesADomainOrAnOutputDirectoryItCannotUse) {
+  const fs::path out = fs::temp_directory_path() / ("gondola-table-launch-" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const Outcome domain = gondola("launch valid.xml --domain 4294967296 --duration 1 --out '" + out.string() + "'");
+  EXPECT_EQ(domain.status, 2) << domain.output;
+  EXPECT_NE(domain.output.find("--domain must be a DDS domain id in 0..232"), std::string::npos) << domain.output;
+  EXPECT_FALSE(fs::exists(out)) << "a launch started: " << domain.output;
+  const Outcome dir = gondola("launch valid.xml --duration 1 --out /proc/gondola-no-such-dir");
+  EXPECT_EQ(dir.status, 2) << dir.output;
+  EXPECT_NE(dir.output.find("--out /proc/gondola-no-such-dir: cannot create the directory"), std::string::npos)
+      << dir.output;
+  EXPECT_EQ(dir.output.find("filesystem error"), std::string::npos) << dir.output;
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace gondola
