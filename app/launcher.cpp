@@ -123,6 +123,31 @@ void forward_output(Child& c, bool flush_all) {
   }
 }
 
+// Fast DDS names a participant's data-sharing segments fast_datasharing_<GUID prefix>_<entity>,
+// the prefix "01.0f.HH.HH.PL.PH...." holding the process id's low 16 bits (PL, PH). A process that
+// did not end cleanly leaves them in /dev/shm, and `fastdds shm clean` does not remove them
+// (PLATFORM.md): a child crashing and restarting would fill /dev/shm over a flight. Removed here
+// for one ended child, unless a live process shares those 16 bits (it could own such a name).
+void remove_data_sharing_segments(pid_t ended) {
+  const unsigned low = static_cast<unsigned>(ended) & 0xffffu;
+  std::error_code ec;
+  for (unsigned long p = low; p <= 4194304; p += 0x10000)  // pid_max can be at most 2^22
+    if (p != static_cast<unsigned long>(ended) && p > 0 && std::filesystem::exists("/proc/" + std::to_string(p), ec))
+      return;
+  char pid_bytes[8];
+  std::snprintf(pid_bytes, sizeof pid_bytes, "%02x.%02x", low & 0xffu, low >> 8);
+  const std::string prefix = "fast_datasharing_01.0f.";
+  for (const auto& e : std::filesystem::directory_iterator("/dev/shm", ec)) {
+    const std::string name = e.path().filename().string();
+    // fast_datasharing_01.0f.HH.HH.PL.PH: the pid bytes start 6 characters after the prefix.
+    if (name.size() >= prefix.size() + 11 && name.rfind(prefix, 0) == 0 &&
+        name.compare(prefix.size() + 6, 5, pid_bytes) == 0) {
+      std::error_code ignored;
+      std::filesystem::remove(e.path(), ignored);
+    }
+  }
+}
+
 // Waits up to `timeout` for a child to end; true if it did.
 bool reap(Child& c, double timeout_s) {
   const auto until = Clock::now() + std::chrono::duration<double>(timeout_s);
@@ -131,6 +156,7 @@ bool reap(Child& c, double timeout_s) {
     if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
       c.running = false;
       c.last_status = status;
+      remove_data_sharing_segments(c.pid);
       return true;
     }
     forward_output(c, false);
@@ -233,6 +259,7 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
       if (waitpid(c.pid, &status, WNOHANG) != c.pid) continue;
       c.running = false;
       c.last_status = status;
+      remove_data_sharing_segments(c.pid);
       forward_output(c, true);
       c.exits.push_back({{"status", exit_text(status)}, {"failed", failed(status)}, {"stopped", false}});
       const RestartPolicy policy = c.spec->restart;
