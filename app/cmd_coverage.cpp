@@ -59,7 +59,7 @@ coverage::Options options_of(const cli::Args& args) {
   if (args.get("--track-ra")) o.track_ra_deg = args.number_in("--track-ra", 0, -360, 360);
   // Its range is the component's parameter's (science_el_every): checked, and named, by it.
   if (args.get("--el-every"))
-    o.modes_parameters.push_back({"science_el_every", static_cast<double>(args.integer_in("--el-every", 1, -1'000'000, 1'000'000))});
+    o.modes_parameters.push_back({"science_el_every", static_cast<double>(args.integer("--el-every", 1))});
   return o;
 }
 

@@ -34,7 +34,7 @@ std::string scenarios_help() {
         if (summary.size() > 90) summary = summary.substr(0, 87) + "...";
         std::snprintf(line, sizeof line, "    %-16s %5.0f s  %s\n", f.stem().c_str(), s.duration_s, summary.c_str());
       } catch (const std::exception&) {
-        std::snprintf(line, sizeof line, "    %-18s (does not load: gondola run DEPLOY.xml --scenario %s says why)\n",
+        std::snprintf(line, sizeof line, "    %-16s (does not load: gondola run DEPLOY.xml --scenario %s says why)\n",
                       f.stem().c_str(), f.stem().c_str());
       }
       text += line;
