@@ -17,6 +17,10 @@ bool ScanTracker::in_window(double az_deg, double window_deg) const {
   return std::abs(wrap_180(az_deg - shape_.center_deg)) >= shape_.amplitude_deg - window_deg;
 }
 
+int ScanTracker::endpoint_side(double az_deg) const {
+  return wrap_180(az_deg - shape_.center_deg) < 0.0 ? -1 : +1;
+}
+
 void ScanTracker::begin(const ScanShape& shape, double az_deg, double rate_dps, const ScanSettings& settings) {
   shape_ = shape;
   next_shape_pending_ = false;
@@ -28,6 +32,7 @@ void ScanTracker::begin(const ScanShape& shape, double az_deg, double rate_dps, 
     direction_ = wrap_180(az_deg - shape.center_deg) <= 0.0 ? +1 : -1;
   }
   was_in_window_ = in_window(az_deg, settings.el_window_deg);
+  last_endpoint_ = was_in_window_ ? endpoint_side(az_deg) : 0;
 }
 
 void ScanTracker::set_next_shape(const ScanShape& next) {
@@ -50,7 +55,8 @@ ScanStep ScanTracker::step(double az_deg, double rate_dps, const ScanSettings& s
     }
   }
   const bool now_in_window = in_window(az_deg, settings.el_window_deg);
-  if (now_in_window && !was_in_window_) {
+  if (now_in_window && !was_in_window_ && endpoint_side(az_deg) != last_endpoint_) {
+    last_endpoint_ = endpoint_side(az_deg);
     ++turn_arounds_;
     out.turn_around_began = true;
   }

@@ -6,7 +6,9 @@
 // Elevation-step turn-arounds use a window wider than the law's turn-around zone (which is only
 // ~0.002 deg for the canonical scan, passed in ~0.1 s): a turn-around begins when the azimuth
 // comes within `el_window_deg` of an endpoint (or beyond it) and ends when it is back out of that
-// distance. Its nominal duration is turn_window_s().
+// distance. Its nominal duration is turn_window_s(). Turn-arounds alternate between the two
+// endpoints: entering the window of the endpoint last counted again (pointing noise at the
+// window's edge, where the gondola moves ~0.01 deg a frame) is not a new one.
 //
 // The science scan reuses this as is: set_next_shape() gives the shape (centre, amplitude) of the
 // next half-scan, taken over at the next direction change.
@@ -49,6 +51,7 @@ class ScanTracker {
 
  private:
   bool in_window(double az_deg, double window_deg) const;
+  int endpoint_side(double az_deg) const;  // -1 left of the centre, +1 right
 
   ScanShape shape_;
   ScanShape next_shape_;
@@ -57,6 +60,7 @@ class ScanTracker {
   uint32_t half_scans_ = 0;
   uint32_t turn_arounds_ = 0;
   bool was_in_window_ = false;
+  int last_endpoint_ = 0;  // side of the last counted turn-around (or the window begun in), 0: none
 };
 
 }  // namespace gondola::modes

@@ -190,6 +190,23 @@ TEST(ScanTracker, CountsHalfScansAndTurnAroundWindowsOverTwoPeriods) {
   EXPECT_NEAR(longest_window_s, turn_window_s(kCanonical, 1.0), 2.0 * dt);
 }
 
+TEST(ScanTracker, PointingNoiseAtAWindowEdgeCountsOneTurnAround) {
+  // Near the 1 deg window's edge the canonical scan moves 1.26 deg/s, 0.0105 deg a frame: a
+  // pointing solution dithering by +-0.012 deg (43 arcsec, within "sub-arcminute") crosses the
+  // edge back and forth there. Each endpoint is still one turn-around (one elevation step).
+  ScanTracker tracker;
+  const ScanSettings settings{kBands, 0.02, 1.0};
+  const double dt = 1.0 / 120.0, T = kCanonical.period_s();
+  tracker.begin(kCanonical, -45.0, 0.0, settings);
+  int k = 0;
+  for (double t = dt; t < 2.0 * T - 0.5; t += dt, ++k) {
+    const Nominal n = nominal(kCanonical, t);
+    tracker.step(n.az_deg + (k % 2 == 0 ? 0.012 : -0.012), n.rate_dps, settings);
+  }
+  EXPECT_EQ(tracker.half_scans(), 3u);
+  EXPECT_EQ(tracker.turn_arounds(), 4u);  // near T/2, T, 3T/2, 2T, as without the noise
+}
+
 TEST(ScanTracker, NextShapeTakesOverAtTheNextDirectionChange) {
   // The science scan's hook: endpoints recomputed per half-scan.
   ScanTracker tracker;
