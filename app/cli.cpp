@@ -35,14 +35,30 @@ double number_in_range(const std::string& option, const std::string& text, doubl
   return x;
 }
 
-void make_output_dir(const std::string& option, const std::string& dir) {
+std::string make_output_dir(const std::string& option, const std::string& dir) {
+  namespace fs = std::filesystem;
   if (dir.empty()) throw UsageError(option + " needs a directory name (it is created if missing)");
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
+  fs::path outermost_new;
+  for (fs::path p = fs::absolute(dir, ec).lexically_normal(); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    outermost_new = p;
+    if (p == p.parent_path()) break;
+  }
+  fs::create_directories(dir, ec);
   if (ec) throw UsageError(option + " " + dir + ": cannot create the directory (" + ec.message() + ")");
   if (!std::filesystem::is_directory(dir, ec)) throw UsageError(option + " " + dir + ": exists and is not a directory");
   if (::access(dir.c_str(), W_OK | X_OK) != 0)
     throw UsageError(option + " " + dir + ": the directory is not writable; expected a directory you can write to");
+  return outermost_new.string();
+}
+
+void remove_created_dir(const std::string& created) {
+  namespace fs = std::filesystem;
+  if (created.empty()) return;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(created, ec), end; !ec && it != end; it.increment(ec))
+    if (!it->is_directory(ec)) return;  // something was written there: keep it
+  fs::remove_all(created, ec);
 }
 
 Args::Args(const std::vector<std::string>& argv, std::set<std::string> flags, std::set<std::string> options,

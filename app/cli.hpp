@@ -23,7 +23,11 @@ double number_in_range(const std::string& option, const std::string& text, doubl
 
 // Creates the output directory `dir` (the value of `option`) before any work is done, so that a
 // long run never ends on "cannot write"; a UsageError if it is empty or cannot be created or written.
-void make_output_dir(const std::string& option, const std::string& dir);
+// Returns the outermost directory it created ("" if `dir` existed), for remove_created_dir().
+std::string make_output_dir(const std::string& option, const std::string& dir);
+// Removes what make_output_dir() created, if it still holds nothing but directories: a command
+// refused before it started leaves no trace.
+void remove_created_dir(const std::string& created);
 
 class Args {
  public:

@@ -9,6 +9,7 @@
 #include "app/registry_all.hpp"
 #include "app/runner.hpp"
 #include "runtime/assembly.hpp"
+#include "runtime/deployment.hpp"
 #include "sim/closed_loop/scenario_file.hpp"
 
 namespace gondola::app {
@@ -61,12 +62,19 @@ int cmd_run(const std::vector<std::string>& argv) {
   o.quiet = args.flag("--quiet");
   o.domain = static_cast<int>(args.integer_in("--domain", -1, 0, 232));
   o.dds = !args.flag("--no-dds");
+  std::string created_dir;
   if (args.get("--out")) {
     o.out_dir = *args.get("--out");
-    cli::make_output_dir("--out", o.out_dir);
+    created_dir = cli::make_output_dir("--out", o.out_dir);
   }
   install_stop_handlers();
-  const auto report = run_deployment(o, all_components());
+  nlohmann::json report;
+  try {
+    report = run_deployment(o, all_components());
+  } catch (const DeploymentError&) {  // refused before it started (the deployment's or scenario's problems)
+    cli::remove_created_dir(created_dir);
+    throw;
+  }
   std::printf("%s\n", report.dump(2).c_str());
   if (!o.out_dir.empty()) std::fprintf(stderr, "report: %s/report.json\n", o.out_dir.c_str());
   return 0;

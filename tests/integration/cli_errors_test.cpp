@@ -114,6 +114,14 @@ TEST(CliErrors, AnOutputDirectoryThatCannotBeMadeIsRefusedBeforeTheWork) {
   }
 }
 
+TEST(CliErrors, ARunRefusedBeforeItStartsLeavesNoOutputDirectory) {
+  const std::string out = "/tmp/cli-errors-test-refused";
+  std::filesystem::remove_all(out);
+  const Result r = gondola("run deploy/nosuch.xml --out " + out + "/run");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out)) << r.out;
+}
+
 TEST(CliErrors, AnEmptyOutputDirectoryIsRefusedNotTakenForTheRoot) {
   // `--out ""` once wrote /elevation.csv.
   for (const std::string command : {"preview elevation", "preview scan", "coverage --hours 0.01", "run deploy/sim.xml"}) {
