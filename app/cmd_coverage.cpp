@@ -75,7 +75,7 @@ int cmd_coverage(const std::vector<std::string>& argv) {
   if (!out) throw cli::UsageError("--out DIR is required (where coverage.fits, .png and .json go)");
   const int width = static_cast<int>(args.integer_in("--width", 1600, 200, 8000));
   const bool quiet = args.flag("--quiet");
-  cli::make_output_dir("--out", *out);
+  const std::string created_dir = cli::make_output_dir("--out", *out);
   if (!quiet) {
     // About 24 lines whatever the period: each hour for a day, each day for a month.
     const double every_h = std::max(1.0, std::round(options.hours / 24.0));
@@ -90,7 +90,8 @@ int cmd_coverage(const std::vector<std::string>& argv) {
   coverage::Result result;
   try {
     result = coverage::run(options);
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument& e) {  // refused before the first frame
+    cli::remove_created_dir(created_dir);
     throw cli::UsageError(e.what());
   }
   const std::string fits = (std::filesystem::path(*out) / "coverage.fits").string();

@@ -195,7 +195,6 @@ ScanPreviewOptions parse(const std::vector<std::string>& argv) {
   o.min_rate_dps = args.number_in("--min-rate", o.min_rate_dps, 0.001, 1.0);
   o.el_deg = args.number("--el", o.el_deg);
   o.step_deg = args.number_in("--step", o.step_deg, 1e-4, 1.0);
-  cli::make_output_dir("--out", o.out_dir);
   return o;
 }
 
@@ -204,6 +203,7 @@ ScanPreviewOptions parse(const std::vector<std::string>& argv) {
 int preview_scan(const std::vector<std::string>& argv) {
   const ScanPreviewOptions o = parse(argv);
   ModesProbe probe(o);  // validates the scan as flight would, and refuses it the same way
+  cli::make_output_dir("--out", o.out_dir);
 
   const double from = o.center_deg - o.amplitude_deg - o.margin_deg;
   const double to = o.center_deg + o.amplitude_deg + o.margin_deg;

@@ -114,12 +114,15 @@ TEST(CliErrors, AnOutputDirectoryThatCannotBeMadeIsRefusedBeforeTheWork) {
   }
 }
 
-TEST(CliErrors, ARunRefusedBeforeItStartsLeavesNoOutputDirectory) {
+TEST(CliErrors, ACommandRefusedBeforeItStartsLeavesNoOutputDirectory) {
   const std::string out = "/tmp/cli-errors-test-refused";
   std::filesystem::remove_all(out);
-  const Result r = gondola("run deploy/nosuch.xml --out " + out + "/run");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_FALSE(std::filesystem::exists(out)) << r.out;
+  for (const std::string command : {"run deploy/nosuch.xml", "coverage --hours 0.01 --track-ra 200",
+                                    "preview scan --amplitude 200"}) {
+    const Result r = gondola(command + " --out " + out + "/x");
+    EXPECT_EQ(r.status, 2) << command << ": " << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << command << ": " << r.out;
+  }
 }
 
 TEST(CliErrors, AnEmptyOutputDirectoryIsRefusedNotTakenForTheRoot) {
