@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -160,6 +161,30 @@ TEST(HalfWavePlate, WithoutATrackPointTheAngleHoldsAndTheStatusSaysSo) {
   EXPECT_FALSE(rig.status->valid());
   EXPECT_DOUBLE_EQ(rig.command->angle_deg(), 0.0);
   EXPECT_NE(std::string(text_of(rig.status->status())).find("no track point"), std::string::npos);
+}
+
+TEST(HalfWavePlate, ANonFiniteOrInvalidTrackPointNeitherMovesThePlateNorCountsADay) {
+  Rig rig;
+  rig.plate.start();
+  rig.step(-10.0);  // going up: day 1.0, 0 deg
+  rig.step(-9.0);
+  ASSERT_DOUBLE_EQ(rig.status->day(), 1.0);
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
+    rig.step(bad);
+    EXPECT_FALSE(rig.status->valid());
+    EXPECT_TRUE(std::isfinite(rig.command->angle_deg()));
+    EXPECT_DOUBLE_EQ(rig.command->angle_deg(), 0.0);
+    EXPECT_DOUBLE_EQ(rig.status->day(), 1.0);
+  }
+  rig.tp.valid(false);
+  rig.step(10.0);  // flagged invalid: its "going down" is not a boundary
+  EXPECT_FALSE(rig.status->valid());
+  EXPECT_DOUBLE_EQ(rig.status->day(), 1.0);
+  rig.tp.valid(true);
+  rig.step(-8.0);
+  EXPECT_TRUE(rig.status->valid());
+  EXPECT_DOUBLE_EQ(rig.status->day(), 1.0);
+  EXPECT_EQ(rig.status->boundaries(), 0u);
 }
 
 TEST(HalfWavePlate, RegistersUnderItsTypeName) {
