@@ -264,13 +264,17 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
       c.exits.push_back({{"status", exit_text(status)}, {"failed", failed(status)}, {"stopped", false}});
       const RestartPolicy policy = c.spec->restart;
       const bool wants = policy == RestartPolicy::always || (policy == RestartPolicy::on_failure && failed(status));
-      if (!stopping && wants && c.restarts < c.spec->max_restarts) {
-        ++c.restarts;
+      if (!stopping && !stop_requested().load() && wants && c.restarts < c.spec->max_restarts) {
         std::fprintf(stderr, "gondola launch: %s ended (%s); restart %d of %d\n", c.spec->name.c_str(),
-                     exit_text(status).c_str(), c.restarts, c.spec->max_restarts);
+                     exit_text(status).c_str(), c.restarts + 1, c.spec->max_restarts);
         close(c.stderr_fd);
+        c.stderr_fd = -1;
         std::this_thread::sleep_for(std::chrono::milliseconds(500));
-        start_child(c, options, domain);
+        // A stop asked for during the pause wins: nothing is started after SIGINT/SIGTERM.
+        if (!stop_requested().load()) {
+          ++c.restarts;
+          start_child(c, options, domain);
+        }
       } else if (!options.quiet || failed(status)) {
         std::fprintf(stderr, "gondola launch: %s ended (%s)\n", c.spec->name.c_str(), exit_text(status).c_str());
       }
@@ -282,7 +286,8 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
       stop_all(children, options.stop_timeout_s);
     }
   }
-  for (auto& c : children) close(c.stderr_fd);
+  for (auto& c : children)
+    if (c.stderr_fd >= 0) close(c.stderr_fd);
   clean_shared_memory();
 
   // One report: each process's own, and the closed-loop sections hoisted from whichever has them.

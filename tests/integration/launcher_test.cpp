@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <string>
 #include <thread>
@@ -33,11 +34,13 @@ struct Launch {
 };
 
 Launch start_launch(const std::string& deployment, int domain, const std::string& name,
-                    std::vector<std::string> extra = {}) {
+                    std::vector<std::string> extra = {},
+                    const std::function<void(const std::string& out)>& prepare = {}) {
   Launch l;
   l.out = (fs::temp_directory_path() / ("gondola-launch-test-" + name + "-" + std::to_string(getpid()))).string();
   fs::remove_all(l.out);
   fs::create_directories(l.out);
+  if (prepare) prepare(l.out);
   std::vector<std::string> args = {kGondola, "launch", deployment, "--domain", std::to_string(domain), "--out", l.out,
                                    "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
@@ -203,6 +206,31 @@ TEST(Launcher, RestartPolicyAndExitStatuses) {
   EXPECT_EQ(f["exits"][1]["status"], "killed by SIGKILL");
   EXPECT_FALSE(f["ok"].get<bool>());
   EXPECT_TRUE(r["processes"]["fast"]["ok"].get<bool>());
+}
+
+// A stop asked for while a restart waits its pause wins: no process is started after SIGINT.
+// The filter's process fails at once here (its --out is a file, not a directory), and SIGINT is
+// sent as soon as the launcher says it will restart it.
+TEST(Launcher, NoProcessIsStartedAfterTheStopRequest) {
+  Launch l = start_launch(kSource + "/tests/data/launch/restart.xml", 206, "stop-in-restart", {"--duration", "60"},
+                          [](const std::string& out) { std::ofstream(out + "/frame") << "not a directory\n"; });
+  const auto until = std::chrono::steady_clock::now() + 20s;
+  std::string log;
+  while (std::chrono::steady_clock::now() < until && log.find("frame ended (exit 2); restart 1 of 1") == std::string::npos) {
+    std::this_thread::sleep_for(10ms);
+    std::ifstream in(l.out + "/launcher.log");
+    log.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  ASSERT_NE(log.find("frame ended (exit 2); restart 1 of 1"), std::string::npos) << log;
+  kill(l.pid, SIGINT);
+  EXPECT_EQ(wait_exit(l.pid, 30s), 1);  // the filter's process failed
+  const auto r = report_of(l);
+  ASSERT_TRUE(r.is_object());
+  const auto& f = r["processes"]["frame"];
+  EXPECT_EQ(f["restarts"].get<int>(), 0);
+  ASSERT_EQ(f["exits"].size(), 1u) << f.dump();
+  EXPECT_EQ(f["exits"][0]["status"], "exit 2");
+  EXPECT_TRUE(r["processes"]["fast"]["exits"].back()["stopped"].get<bool>());
 }
 
 TEST(Launcher, TwoLaunchesOnDifferentDomainsDoNotInterfere) {
