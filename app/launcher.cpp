@@ -128,6 +128,7 @@ void forward_output(Child& c, bool flush_all) {
 // did not end cleanly leaves them in /dev/shm, and `fastdds shm clean` does not remove them
 // (PLATFORM.md): a child crashing and restarting would fill /dev/shm over a flight. Removed here
 // for one ended child, unless a live process shares those 16 bits (it could own such a name).
+// deploy/qos.xml turns data-sharing off, so only a deployment with its own QoS file makes them.
 void remove_data_sharing_segments(pid_t ended) {
   const unsigned low = static_cast<unsigned>(ended) & 0xffffu;
   std::error_code ec;

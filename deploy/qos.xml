@@ -15,15 +15,25 @@
       </rtps>
     </participant>
 
-    <!-- Sampled state (rates, requests, encoders, telemetry): best effort, latest few. -->
+    <!-- Sampled state (rates, requests, encoders, telemetry): best effort, latest few, over the
+         SHM/UDP transports. No data-sharing: a restarted reader attaching to a 13 kHz writer's
+         data-sharing segment aborted inside Fast DDS 2.9.1 (ReaderPool::init_shared_segment
+         assertion) in a launcher test here; the write it would save (~10 µs) is on the bridge
+         thread, never on a periodic task. -->
     <data_writer profile_name="gondola_sampled_writer">
       <!-- Deep enough for a 13 kHz port between two bridge polls, with margin for jitter. -->
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability></qos>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
     </data_writer>
     <data_reader profile_name="gondola_sampled_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability></qos>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
     </data_reader>
 
     <!-- Commands, acknowledgements, events: reliable, short heartbeat, no data-sharing

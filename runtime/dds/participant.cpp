@@ -98,8 +98,8 @@ fdds::DataWriter* Participant::writer_on(fdds::Topic* t, bool reliable) {
     qos.reliability().kind = reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
     qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     qos.history().depth = 64;
+    qos.data_sharing().off();  // as deploy/qos.xml: never data-sharing (why: there)
     if (reliable) {
-      qos.data_sharing().off();
       // As deploy/qos.xml: a lost command is repaired in tens of ms, not at the 3 s default, and
       // a late-joining TRANSIENT_LOCAL reader (a commander's ack reader) still gets what was kept.
       qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 20'000'000);
@@ -118,7 +118,7 @@ fdds::DataReader* Participant::reader_on(fdds::Topic* t, bool reliable, int hist
     qos.reliability().kind = reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
     qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     qos.history().depth = 64;
-    if (reliable) qos.data_sharing().off();
+    qos.data_sharing().off();
   }
   if (late_joiner) qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   if (history_depth > 0) {

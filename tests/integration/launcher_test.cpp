@@ -125,21 +125,6 @@ bool all_gone(const std::set<pid_t>& pids, std::chrono::seconds timeout) {
   return false;
 }
 
-// The data-sharing segments Fast DDS made for a process: /dev/shm/fast_datasharing_01.0f.HH.HH.PL.PH...,
-// PL.PH the low 16 bits of its pid (the participant's GUID prefix).
-std::size_t data_sharing_segments_of(pid_t pid) {
-  char bytes[8];
-  std::snprintf(bytes, sizeof bytes, "%02x.%02x", pid & 0xff, (pid >> 8) & 0xff);
-  const std::string prefix = "fast_datasharing_01.0f.";
-  std::size_t n = 0;
-  for (const auto& e : fs::directory_iterator("/dev/shm")) {
-    const std::string name = e.path().filename().string();
-    if (name.size() >= prefix.size() + 11 && name.rfind(prefix, 0) == 0 && name.compare(prefix.size() + 6, 5, bytes) == 0)
-      ++n;
-  }
-  return n;
-}
-
 const std::string kDemo = kSource + "/deploy/demo-distributed.xml";
 
 TEST(Launcher, SigintStopsEveryProcessCleanlyAndReportsIt) {
@@ -178,8 +163,7 @@ TEST(Launcher, RestartPolicyAndExitStatuses) {
   ASSERT_EQ(kids.size(), 2u);
   // The filter's process is the one started second; kill it: on-failure restarts it once.
   const pid_t frame = *kids.rbegin();
-  std::this_thread::sleep_for(1s);  // its participant is up, with its data-sharing segments
-  EXPECT_GT(data_sharing_segments_of(frame), 0u);
+  std::this_thread::sleep_for(1s);  // its participant is up
   kill(frame, SIGKILL);
   std::set<pid_t> after;
   const auto until = std::chrono::steady_clock::now() + 10s;
@@ -189,9 +173,6 @@ TEST(Launcher, RestartPolicyAndExitStatuses) {
     std::this_thread::sleep_for(100ms);
   }
   ASSERT_EQ(after.size(), 2u) << "the killed process was not restarted";
-  // What the killed process left in /dev/shm (fastdds shm clean leaves data-sharing files) is
-  // gone before its successor starts, or each crash would leave its segments for the flight.
-  EXPECT_EQ(data_sharing_segments_of(frame), 0u);
   const pid_t restarted = *after.rbegin();
   std::this_thread::sleep_for(1s);
   kill(restarted, SIGKILL);  // max_restarts = 1: this time it stays down
