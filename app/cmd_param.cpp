@@ -1,7 +1,5 @@
 // `gondola param set COMPONENT NAME VALUE`: a parameter command to a running deployment; the
 // owning process applies it between its task's steps and acknowledges with the value in force.
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 
 #include "app/cli.hpp"
@@ -22,18 +20,7 @@ int cmd_param(const std::vector<std::string>& argv) {
   if (!cli::parse_finite(pos[3], value)) throw cli::UsageError("VALUE " + pos[3] + ": expected a finite number");
   const double timeout_s = args.number_in("--timeout", 5.0, 0.1, 600.0);
   dds::Commander commander(tool_domain(args));
-  // Setting a parameter to a value is idempotent, so an unanswered set is sent again. With
-  // deploy/sim-distributed.xml the single write of a fresh Commander went unanswered about half
-  // the time (the owner never saw it: a discovery/match race in runtime/dds, not fixed here);
-  // a second write on the same, by then matched, writer was answered every time.
-  const int attempts = std::max(1, static_cast<int>(std::ceil(timeout_s / 1.5)));
-  dds::CommandOutcome o;
-  for (int i = 0; i < attempts; ++i) {
-    o = commander.set_parameter(pos[1], pos[2], value, timeout_s / attempts);
-    if (o.status != dds::CommandOutcome::Status::timeout) break;
-  }
-  if (o.status == dds::CommandOutcome::Status::timeout && attempts > 1)
-    o.reason += " (each of " + std::to_string(attempts) + " attempts)";
+  const dds::CommandOutcome o = commander.set_parameter(pos[1], pos[2], value, timeout_s);
   char now[160];
   std::snprintf(now, sizeof now, "%s.%s = %.15g", pos[1].c_str(), pos[2].c_str(), o.value);
   return report_outcome(o, now);

@@ -74,14 +74,36 @@ bool await_ack(fdds::DataReader* acks, uint32_t id, int64_t deadline_ns, Ack& ac
 
 // The component names the topics seen mention ("cmd/modes.command", "tlm/az.telemetry",
 // "modes.ack"): what a mistyped --to is compared with.
+// The component a topic belongs to: "az" for az.telemetry, tlm/az.telemetry and cmd/az.command;
+// empty for the system's own gondola/... topics.
+std::string component_of(const std::string& topic) {
+  if (topic.rfind("gondola/", 0) == 0) return {};
+  std::string n = topic;
+  if (auto slash = n.find('/'); slash != std::string::npos) n = n.substr(slash + 1);
+  const auto dot = n.find('.');
+  return dot == std::string::npos ? std::string{} : n.substr(0, dot);
+}
+
+// The processes holding `component`: those writing its topics, or reading its command topics.
+std::set<std::string> owners_of(const std::vector<TopicInfo>& topics, const std::string& component) {
+  std::set<std::string> owners;
+  for (const auto& t : topics) {
+    if (component_of(t.name) != component) continue;
+    for (const auto& e : t.name.rfind("cmd/", 0) == 0 ? t.readers : t.writers) owners.insert(e.participant);
+  }
+  return owners;
+}
+
+bool any_of_in(const std::vector<EndpointInfo>& endpoints, const std::set<std::string>& participants) {
+  for (const auto& e : endpoints)
+    if (participants.count(e.participant)) return true;
+  return false;
+}
+
 std::string components_seen(const std::vector<TopicInfo>& topics) {
   std::set<std::string> names;
-  for (const auto& t : topics) {
-    if (t.name.rfind("gondola/", 0) == 0) continue;
-    std::string n = t.name;
-    if (auto slash = n.find('/'); slash != std::string::npos) n = n.substr(slash + 1);
-    if (auto dot = n.find('.'); dot != std::string::npos) names.insert(n.substr(0, dot));
-  }
+  for (const auto& t : topics)
+    if (auto n = component_of(t.name); !n.empty()) names.insert(n);
   std::string out;
   for (const auto& n : names) {
     if (!out.empty()) out += ", ";
@@ -194,8 +216,22 @@ struct Commander::Impl {
     return out;
   }
 
+  // Whether the process holding `component` has been discovered with its reader of the
+  // parameter topic and its writer of the acknowledgements. Every process reads the parameter
+  // topic and only the owner answers; the bridge's readers are VOLATILE, so a set written before
+  // the owner's reader matched is lost to it (about half the sets to sim-distributed.xml's acs
+  // went unanswered when only the readers discovered so far were waited for).
+  bool owner_listening(const std::string& component, const std::string& set_topic,
+                       const std::string& ack_topic) const {
+    const auto topics = p.catalog.topics();
+    const auto owners = owners_of(topics, component);
+    if (owners.empty()) return false;
+    const auto set_info = p.catalog.topic(set_topic), ack_info = p.catalog.topic(ack_topic);
+    return set_info && ack_info && any_of_in(set_info->readers, owners) && any_of_in(ack_info->writers, owners);
+  }
+
   // Every process reads the parameter topic and only the owner of `component` answers: hence
-  // every reader discovered there is matched first.
+  // the owner is waited for, and every reader discovered there is matched first.
   CommandOutcome set_parameter(const std::string& component, const std::string& name, double value, double timeout_s) {
     msg::ParameterSet set;
     if (component.size() >= set.component_name().size() || name.size() >= set.name().size())
@@ -207,9 +243,13 @@ struct Commander::Impl {
     fdds::DataReader* acks = ack_reader(ack_topic, type_name_of<msg::ParameterAck>(), deadline);
     CommandOutcome out;
     out.command_id = fresh_command_id();
-    if (!acks ||
-        !poll_until([&] { return writer_matched(writer, set_topic) && reader_matched(acks, ack_topic); }, deadline)) {
-      out.reason = not_matched("process listening on " + set_topic, timeout_s);
+    if (!acks || !poll_until(
+                     [&] {
+                       return owner_listening(component, set_topic, ack_topic) && writer_matched(writer, set_topic) &&
+                              reader_matched(acks, ack_topic);
+                     },
+                     deadline)) {
+      out.reason = not_matched("process holding " + component + " listening on " + set_topic, timeout_s);
       return out;
     }
     copy_text(set.component_name(), component);

@@ -2,13 +2,17 @@
 // processes over DDS (acs: plant + RW loop at 13 kHz; pcm: modes, pivot, elevation at 120 Hz;
 // monitor), the canonical scan for about a minute, bounded and self-stopping. Asserts what was
 // lost, not how fast this shared machine was: no process died, no reliable sample was lost,
-// the best-effort loss is reported, and the az rate error meets the paper's bar.
+// the best-effort loss is reported, the az rate error meets the paper's bar, and parameter sets
+// sent from the ground while it runs are each answered by the process holding the component.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -22,7 +26,21 @@ TEST(DistributedSoak, TheCanonicalScanAcrossProcessesLosesNoReliableSampleAndMee
   const std::string cmd = std::string(GONDOLA_BIN) + " launch " + GONDOLA_SOURCE_DIR +
                           "/deploy/sim-distributed.xml --scenario sine-scan-short --duration 75 --domain 207 --out " +
                           out.string() + " --quiet > " + (out.string() + ".log") + " 2>&1";
-  const int rc = std::system(cmd.c_str());
+  int rc = -1;
+  std::thread launch([&] { rc = std::system(cmd.c_str()); });
+  // Ground parameter sets to a component of each flight process, to the values in force (the scan
+  // is unchanged): one write each, no retry, every one answered.
+  std::this_thread::sleep_for(std::chrono::seconds(12));
+  for (int i = 0; i < 6; ++i) {
+    const std::string set = i % 2 ? "az gyro_stale_ms 2" : "modes max_accel_dps2 1";
+    const fs::path log = out.string() + "-param.log";
+    const std::string call = std::string(GONDOLA_BIN) + " param set " + set + " --timeout 5 --domain 207 > " +
+                             log.string() + " 2>&1";
+    const int status = std::system(call.c_str());
+    std::ifstream said(log);
+    EXPECT_EQ(status, 0) << set << ": " << std::string(std::istreambuf_iterator<char>(said), {});
+  }
+  launch.join();
   std::ifstream in(out / "report.json");
   ASSERT_TRUE(in) << "no report; launcher log: " << out.string() << ".log";
   const auto r = nlohmann::json::parse(in);
