@@ -20,6 +20,7 @@ namespace {
 using closed_loop::ClosedLoopScorer;
 using closed_loop::TraceFrame;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double median(std::vector<double> v) {
   if (v.empty()) return kNaN;
@@ -114,7 +115,7 @@ nlohmann::json stop_oscillation(const Assembly& a, const ClosedLoopScorer& score
 
 nlohmann::json elevation(const ClosedLoopScorer& scorer) {
   nlohmann::json j;
-  double settled_max = 0, slew_sum = 0;
+  double settled_max = 0, slew_sum = 0, settle_time_max = 0;
   int slews = 0, arrived = 0;
   bool unfinished = false;
   nlohmann::json steps = nlohmann::json::array();
@@ -127,6 +128,7 @@ nlohmann::json elevation(const ClosedLoopScorer& scorer) {
       unfinished = true;
     } else {
       settled_max = std::max(settled_max, s.settled_err_deg);
+      settle_time_max = std::max(settle_time_max, std::isfinite(s.settle_time_s) ? s.settle_time_s : kInf);
     }
     if (std::isfinite(s.slew_rate_dps) && std::abs(s.to_deg - s.from_deg) >= 5.0) {
       slew_sum += s.slew_rate_dps;
@@ -135,12 +137,16 @@ nlohmann::json elevation(const ClosedLoopScorer& scorer) {
     if (std::isfinite(s.arrived_s)) ++arrived;
     steps.push_back({{"t_s", s.t_s}, {"from_deg", s.from_deg}, {"to_deg", s.to_deg},
                      {"arrived_after_s", number_or_null(s.arrived_s - s.t_s)},
-                     {"settled_err_deg", s.settled_err_deg}, {"slew_rate_dps", number_or_null(s.slew_rate_dps)}});
+                     {"settled_err_deg", s.settled_err_deg}, {"settle_time_s", number_or_null(s.settle_time_s)},
+                     {"slew_rate_dps", number_or_null(s.slew_rate_dps)}});
   }
   j["steps"] = scorer.el_steps().size();
   j["steps_arrived"] = arrived;
   j["last_step_unfinished"] = unfinished;
-  j["settled_err_max_deg"] = all.size() > (unfinished ? 1u : 0u) ? nlohmann::json(settled_max) : nlohmann::json(nullptr);
+  const bool any_finished = all.size() > (unfinished ? 1u : 0u);
+  j["settled_err_max_deg"] = any_finished ? nlohmann::json(settled_max) : nlohmann::json(nullptr);
+  // From the request to within 0.02 deg for good (null: a finished step never got there).
+  j["settle_time_max_s"] = any_finished ? number_or_null(settle_time_max) : nlohmann::json(nullptr);
   // Slews of 5 deg or more, from first motion to within the tolerance: the drive's speed.
   j["slew_rate_avg_dps"] = slews ? nlohmann::json(slew_sum / slews) : nlohmann::json(nullptr);
   j["step_list"] = steps;
@@ -206,18 +212,20 @@ std::vector<std::string> draw_figures(const ClosedLoopScorer& scorer, const nloh
     fig.save_png(path);
     written.push_back(path);
   }
-  // 3. RW speed, and its ring-down after scan -> stop against E5.
+  // 3. RW speed, and (in a run with a scan -> stop) its ring-down against E5.
   {
-    plot::Figure fig(2, 1, "Reaction-wheel speed", 1400, 800);
+    const auto& st = scorer.stop_t_s();
+    plot::Figure fig(st.empty() ? 1 : 2, 1, "Reaction-wheel speed", 1400, st.empty() ? 500 : 800);
     auto& all = fig.axes(0);
     all.ylabel = "RW speed [deg/s]";
     all.line("RW speed", t, column(tr, [](const TraceFrame& f) { return f.rw_speed_dps; }));
-    auto& stop = fig.axes(1);
-    stop.xlabel = "time [s]";
-    stop.ylabel = "RW speed [deg/s]";
-    const auto& st = scorer.stop_t_s();
-    stop.title = st.empty() ? "no scan -> stop in this run" : "after scan -> stop (E5: damped oscillation)";
-    if (!st.empty()) {
+    if (st.empty()) {
+      all.xlabel = "time [s]";
+    } else {
+      auto& stop = fig.axes(1);
+      stop.xlabel = "time [s]";
+      stop.ylabel = "RW speed [deg/s]";
+      stop.title = "after scan -> stop (E5: damped oscillation)";
       stop.line("RW speed after stop", st, scorer.stop_rw_speed_dps());
       const auto& osc = report["rw"]["stop_oscillation"];
       if (osc.contains("predicted_period_s") && osc["predicted_period_s"].is_number())

@@ -41,7 +41,7 @@ struct ModeSettings {
   double sun_starboard_deg = 90.0;
   // Elevation steps during a scan (el_stepper.hpp for the timing rule)
   double el_drive_rate_dps = 0.2;
-  double el_step_settle_s = 0.5;
+  double el_step_settle_s = 1.6;
   double el_window_deg = 1.0;
   // Science scan (science_box.hpp, science_scan.hpp; the default box and why: README.md)
   std::array<double, 4> box_ra_deg{kDefaultBoxRaDeg};

@@ -75,8 +75,10 @@ ObservingModes::ObservingModes(std::string name) : Component(std::move(name)) {
   param({"el_drive_rate_dps", "deg/s", 0.01, 2.0, 0.2, Commandable::yes,
          "elevation drive's average speed, for the time an elevation step needs"},
         s.el_drive_rate_dps);
-  param({"el_step_settle_s", "s", 0.0, 10.0, 0.5, Commandable::yes,
-         "time an elevation step needs besides moving (brake release, servo start, settling)"},
+  // 1.6 s: what ElevationDrive needed beyond |step| / 0.2 deg/s to land within 0.02 deg (0.4 s
+  // power-up wait, its rate ramp, the slow end of E6's square root): 1.26-1.57 s for 0.1-1 deg steps.
+  param({"el_step_settle_s", "s", 0.0, 10.0, 1.6, Commandable::yes,
+         "time an elevation step needs besides moving (power-up, brake release, rate ramp, E6's approach)"},
         s.el_step_settle_s);
   param({"el_window_deg", "deg", 0.0, 30.0, 1.0, Commandable::yes,
          "elevation-step turn-around: this close to a scan endpoint; steps must finish inside it"},

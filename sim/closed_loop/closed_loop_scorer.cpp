@@ -151,7 +151,7 @@ void ClosedLoopScorer::track_elevation(double t_s) {
   const double el = truth->el_deg();
   if (!el_known_ || std::abs(req - el_req_) > 1e-9) {
     if (el_known_ && steps_.size() < steps_.capacity())
-      steps_.push_back(ElStep{t_s, el_req_, req, kNaN, kNaN, kNaN});
+      steps_.push_back(ElStep{t_s, el_req_, req, kNaN, kNaN, kNaN, kNaN});
     el_known_ = true;
     el_req_ = req;
     moving_seen_ = false;
@@ -159,6 +159,10 @@ void ClosedLoopScorer::track_elevation(double t_s) {
   if (steps_.empty()) return;
   ElStep& s = steps_.back();
   s.settled_err_deg = std::abs(el - req);  // the last value before the next step is the settled one
+  if (s.settled_err_deg > kElStepLandedDeg)
+    s.settle_time_s = kNaN;
+  else if (std::isnan(s.settle_time_s))
+    s.settle_time_s = t_s - s.t_s;
   if (std::isnan(s.arrived_s) && el_status.has_value() && el_status->arrived()) s.arrived_s = t_s;
   if (!moving_seen_ && std::abs(truth->el_rate_dps()) > 1e-3) {
     moving_seen_ = true;

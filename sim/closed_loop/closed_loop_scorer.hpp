@@ -37,7 +37,11 @@ struct ElStep {
   double arrived_s;   // first time the drive reported arrival (nan: never)
   double settled_err_deg;  // |true el - request| at the end of the step (before the next or the end)
   double slew_rate_dps;    // |to - from| / time from first motion to within 0.1 deg (nan: too short)
+  double settle_time_s;    // from the request to within kElStepLandedDeg for good (nan: not yet)
 };
+
+// SPEC.md §6: an elevation step has landed within 4 encoder counts (0.02 deg).
+inline constexpr double kElStepLandedDeg = 0.02;
 
 class ClosedLoopScorer final : public Component {
  public:

@@ -24,9 +24,11 @@ nlohmann::json run(const std::string& scenario, double duration_s) {
   return app::run_deployment(o, app::all_components());
 }
 
-// Scanning runs are shared by the tests that read them (each costs seconds of CPU).
+// Scanning runs are shared by the tests that read them (each costs seconds of CPU). The sine-scan
+// scenario steps the elevation at the four turn-arounds after t = 280 s.
+constexpr double kSineScanS = 380;
 const nlohmann::json& sine_scan() {
-  static const nlohmann::json r = run("sine-scan", 200);
+  static const nlohmann::json r = run("sine-scan", kSineScanS);
   return r;
 }
 
@@ -50,8 +52,23 @@ TEST(SineScan, RateErrorIsBelowTwoHundredthsOfADegreePerSecondRms) {
 
 TEST(SineScan, EveryTaskRanAllItsTicks) {
   const auto& tasks = sine_scan()["tasks"];
-  EXPECT_EQ(tasks["fast"]["ticks"].get<uint64_t>(), 13000u * 200u);
-  EXPECT_EQ(tasks["frame"]["ticks"].get<uint64_t>(), 120u * 200u);
+  EXPECT_EQ(tasks["fast"]["ticks"].get<uint64_t>(), static_cast<uint64_t>(13000 * kSineScanS));
+  EXPECT_EQ(tasks["frame"]["ticks"].get<uint64_t>(), static_cast<uint64_t>(120 * kSineScanS));
+}
+
+TEST(SineScan, ElevationStepsLandInsideTheirTurnAround) {
+  // SPEC.md §5: steps are timed to land inside the turn-around. The request changes as the scan
+  // comes within 1 deg of an endpoint; it is back out of that 1 deg t_w later.
+  const double period_s = 2 * M_PI * std::sqrt(45.0 / 0.8);
+  const double window_s = period_s / M_PI * std::acos(1.0 - 1.0 / 45.0);  // 3.17 s
+  const auto& el = sine_scan()["el"];
+  ASSERT_GE(el["steps"].get<int>(), 4) << el.dump();  // four up, then the way back down
+  for (const auto& step : el["step_list"]) {
+    EXPECT_NEAR(std::abs(step["to_deg"].get<double>() - step["from_deg"].get<double>()), 0.25, 1e-9);
+    ASSERT_TRUE(step["settle_time_s"].is_number()) << step.dump();
+    EXPECT_LT(step["settle_time_s"].get<double>(), window_s) << step.dump();
+    EXPECT_LT(step["settled_err_deg"].get<double>(), 0.02) << step.dump();
+  }
 }
 
 TEST(StopAfterScan, TheWheelRingsDownAsE5Predicts) {

@@ -354,14 +354,14 @@ TEST(ObservingModes, ElevationStepThatCannotFinishInTheTurnAroundIsRefused) {
   Rig rig;
   rig.step(0.0, 40.0, 6.0);
   msg::ModeCommand c = scan_command(1, 0.0, 45.0, 0.8, 40.0);
-  c.el_step_deg(1.0);  // 1 / 0.2 + 0.5 = 5.5 s > 3.17 s
+  c.el_step_deg(1.0);  // 1 / 0.2 + 1.6 = 6.6 s > 3.17 s
   c.el_step_every(1);
   rig.send(c);
   rig.step(0.0, 40.0, 6.0);
   const msg::CommandAck ack = rig.last_ack();
   EXPECT_FALSE(ack.accepted());
   const std::string reason(text_of(ack.reason()));
-  EXPECT_NE(reason.find("el_step_deg 1 takes 5.50 s"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("el_step_deg 1 takes 6.60 s"), std::string::npos) << reason;
   EXPECT_NE(reason.find("3.17 s"), std::string::npos) << reason;
 }
 
