@@ -184,7 +184,8 @@ TEST_F(RunningPcm, ACommandToAComponentNobodyRunsTimesOutNamingTheComponentsSeen
 
   const CommandOutcome unowned = commander.set_parameter("mdoes", "max_accel_dps2", 0.9, 2.0);
   EXPECT_EQ(unowned.status, Status::timeout);
-  EXPECT_THAT(unowned.reason, HasSubstr("no process acknowledged parameter mdoes.max_accel_dps2"));
+  EXPECT_THAT(unowned.reason, HasSubstr("no process holding mdoes listening on gondola/parameter_set"));
+  EXPECT_THAT(unowned.reason, HasSubstr("components seen: modes"));
 }
 
 }  // namespace
