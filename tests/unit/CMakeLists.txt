@@ -1,10 +1,16 @@
 # One test executable per unit: gondola_unit_test(NAME SOURCES file.cpp... LIBS lib...)
+# RESOURCE_LOCK: tests of the binary that must not run at the same time as each other (ctest -j),
+# e.g. fixtures that each start a deployment on the same DDS domain.
 function(gondola_unit_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "RESOURCE_LOCK" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   gondola_target_defaults(${name})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  set(lock "")
+  if(T_RESOURCE_LOCK)
+    set(lock RESOURCE_LOCK ${T_RESOURCE_LOCK})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${lock})
 endfunction()
 
 gondola_unit_test(runtime_rate_test SOURCES rate_test.cpp LIBS gondola_runtime)
@@ -24,7 +30,9 @@ gondola_unit_test(runtime_allocation_test SOURCES allocation_test.cpp LIBS gondo
 gondola_unit_test(runtime_task_test SOURCES task_test.cpp LIBS gondola_signal)
 gondola_unit_test(runtime_deployment_test SOURCES deployment_test.cpp LIBS gondola_signal)
 gondola_unit_test(dds_tools_test SOURCES dds_tools_test.cpp LIBS gondola_runtime_dds nlohmann_json::nlohmann_json)
-gondola_unit_test(dds_command_test SOURCES dds_command_test.cpp LIBS gondola_runtime_dds gondola_modes gondola_pivot gondola_sim)
+# Each test's fixture runs modes and pivot on DDS domain 184: two at once would answer each other's commands.
+gondola_unit_test(dds_command_test SOURCES dds_command_test.cpp LIBS gondola_runtime_dds gondola_modes gondola_pivot gondola_sim
+                  RESOURCE_LOCK dds_domain_184)
 # The broken-deployment table (tests/data/broken) through the commands' own loading, and the CLI on it.
 gondola_unit_test(deployment_table_test SOURCES deployment_table_test.cpp LIBS gondola_app)
 target_compile_definitions(deployment_table_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
