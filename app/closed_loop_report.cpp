@@ -273,6 +273,7 @@ void add_closed_loop_report(const Assembly& assembly, nlohmann::json& report, co
                   {"gyro_noise_rms_dps", metric("gyro_noise_rms_dps")},
                   {"scored_frames", metric("scored_frames")},
                   {"interrupted_frames", metric("interrupted_frames")},
+                  {"irregular_frames", metric("irregular_frames")},
                   {"peak_rate_dps", metric("peak_rate_dps")},
                   {"period_s", number_or_null(scan_period_s(scorer->half_scan_times_s()))}};
   report["rw"] = {{"speed_max_abs_dps", metric("rw_speed_max_abs_dps")},

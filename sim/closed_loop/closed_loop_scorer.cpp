@@ -20,6 +20,9 @@ ClosedLoopScorer::ClosedLoopScorer(std::string name) : Component(std::move(name)
         warmup_half_scans_);
   param({"max_trace_s", "s", 1, 86400 * 2, 1200, Commandable::no, "length of the frame trace kept for figures"},
         max_trace_s_);
+  param({"frame_rate_hz", "Hz", 1, 1000, 120, Commandable::no,
+         "scoring frames: gyro, true rate and request averaged over each 1/frame_rate_hz (the modes' rate)"},
+        frame_rate_hz_);
   param({"score_rate_hz", "Hz", 0.1, 120, 1, Commandable::no, "rate of the live score output"}, score_rate_hz_);
   param({"stop_window_s", "s", 10, 86400, 600, Commandable::no, "RW speed kept after scan -> stop for the E5 fit"},
         stop_window_s_);
@@ -37,20 +40,34 @@ void ClosedLoopScorer::on_start() {
   steps_.reserve(4096);
 }
 
+// Frames are periods of this task's own clock (k / frame_rate_hz), and the gyro, the true rate
+// and the request in force are averaged over the same ticks: the paper's "at the frame rate".
+// Not delimited by the requests' arrivals: across DDS they come bunched (the bridge is not a
+// real-time thread), and a frame of 30 or 180 gyro samples has not the frame rate's noise.
 void ClosedLoopScorer::on_step(const Tick& tick) {
-  if (az_request.updated()) {
-    if (in_frame_) close_frame(tick);
-    in_frame_ = true;
-    frame_request_ = az_request->rate_dps();
-    frame_region_ = az_request->region();
-    frame_gyro_sum_ = frame_true_sum_ = 0;
+  const int64_t frame_ns = std::llround(1e9 / frame_rate_hz_);
+  if (in_frame_ && tick.time_ns >= frame_end_ns_) {
+    close_frame(tick);
+    frame_end_ns_ = (tick.time_ns / frame_ns + 1) * frame_ns;
+    frame_gyro_sum_ = frame_true_sum_ = frame_request_sum_ = 0;
     frame_n_ = 0;
   }
-  if (in_frame_ && gyro.has_value() && truth.has_value()) {
-    frame_gyro_sum_ += gyro->yaw_rate_dps();
-    frame_true_sum_ += truth->gyro_true_yaw_rate_dps();
-    ++frame_n_;
+  if (!az_request.has_value() || !gyro.has_value() || !truth.has_value()) return;
+  if (!in_frame_) {
+    in_frame_ = true;
+    frame_end_ns_ = (tick.time_ns / frame_ns + 1) * frame_ns;
   }
+  const uint8_t region = az_request->region();
+  if (frame_n_ == 0) {
+    frame_region_ = region;
+    frame_mixed_ = false;
+  } else if (region != frame_region_) {
+    frame_mixed_ = true;
+  }
+  frame_gyro_sum_ += gyro->yaw_rate_dps();
+  frame_true_sum_ += truth->gyro_true_yaw_rate_dps();
+  frame_request_sum_ += az_request->rate_dps();
+  ++frame_n_;
 }
 
 void ClosedLoopScorer::close_frame(const Tick& tick) {
@@ -58,6 +75,7 @@ void ClosedLoopScorer::close_frame(const Tick& tick) {
   const double t_s = tick.time_s();
   const double gyro_mean = frame_gyro_sum_ / static_cast<double>(frame_n_);
   const double true_mean = frame_true_sum_ / static_cast<double>(frame_n_);
+  frame_request_ = frame_request_sum_ / static_cast<double>(frame_n_);
   const msg::PlantTruth& tr = truth.value();
   const uint8_t mode = mode_status.has_value() ? mode_status->mode() : kStop;
   // The region travels with the request: a frame in which the modes could not scan (e.g. no
@@ -81,7 +99,14 @@ void ClosedLoopScorer::close_frame(const Tick& tick) {
   last_half_scans_ = half_scans;
 
   const bool warm = scanning_ && half_scans >= scan_start_half_scans_ + static_cast<uint32_t>(warmup_half_scans_);
-  const bool scored = warm && !turn_around && (region == kInsideRight || region == kInsideLeft);
+  // A frame whose ticks slipped (real time) holds fewer gyro samples than a period's: counted,
+  // not scored. A frame in which the request's region changed belongs to neither: not scored.
+  const double expected_n = 1e9 / frame_rate_hz_ / static_cast<double>(tick.period_ns);
+  const double n = static_cast<double>(frame_n_);
+  const bool whole_frame = n >= 0.75 * expected_n && n <= 1.25 * expected_n;
+  const bool in_scan = warm && !turn_around && !frame_mixed_ && (region == kInsideRight || region == kInsideLeft);
+  const bool scored = in_scan && whole_frame;
+  if (in_scan && !whole_frame) ++irregular_;
   if (warm && region == 0) ++interrupted_;
   if (scored) {
     const double e = gyro_mean - frame_request_, e_true = true_mean - frame_request_, noise = gyro_mean - true_mean;
@@ -179,6 +204,7 @@ void ClosedLoopScorer::report(MetricSink& sink) const {
   const double n = static_cast<double>(scored_);
   sink.metric("scored_frames", n);
   sink.metric("interrupted_frames", static_cast<double>(interrupted_));
+  sink.metric("irregular_frames", static_cast<double>(irregular_));
   sink.metric("rate_err_rms_dps", scored_ ? std::sqrt(err_sq_ / n) : kNaN);
   sink.metric("rate_err_rms_true_dps", scored_ ? std::sqrt(err_true_sq_ / n) : kNaN);
   sink.metric("gyro_noise_rms_dps", scored_ ? std::sqrt(noise_sq_ / n) : kNaN);

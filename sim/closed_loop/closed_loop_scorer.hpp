@@ -1,12 +1,12 @@
 #pragma once
 // Scores a closed-loop run as the paper measured it, from the plant's truth and the flight
 // software's own signals. Runs on the fast task next to the plant so that it sees every gyro
-// sample: each frame (a new az rate request from the 120 Hz modes) closes an average of the
-// gyro and of the true inertial rate over that frame, compared with the request in force.
+// sample: each frame (1/120 s of this task's clock, the modes' period) averages the gyro, the
+// true inertial rate and the az rate request in force over the same ticks, and compares them.
 //   - az rate error (gyro and true), scanning inside the scan (turn-arounds excluded), after a warm-up;
 //   - gyro noise (gyro minus truth), peak rate, scan period from the direction changes;
 //   - RW speed extremes, the RW speed ring-down after scan -> stop (for the E5 check);
-//   - elevation steps: settled error, slew rate.
+//   - elevation steps: settled error, settle time, slew rate.
 // It also keeps a frame-rate trace for the figures (preallocated at start).
 #include <vector>
 
@@ -72,19 +72,22 @@ class ClosedLoopScorer final : public Component {
   void close_frame(const Tick& tick);
   void track_elevation(double t_s);
 
-  double warmup_half_scans_ = 2, max_trace_s_ = 1200, score_rate_hz_ = 1, stop_window_s_ = 600;
+  double warmup_half_scans_ = 2, max_trace_s_ = 1200, frame_rate_hz_ = 120, score_rate_hz_ = 1, stop_window_s_ = 600;
   double settle_tolerance_deg_ = 0.1;
 
   // Frame accumulators.
   bool in_frame_ = false;
   double frame_gyro_sum_ = 0, frame_true_sum_ = 0;
   uint64_t frame_n_ = 0;
-  double frame_request_ = 0;
-  uint8_t frame_region_ = 0;  // the scan region the modes gave with this frame's request
+  int64_t frame_end_ns_ = 0;
+  double frame_request_sum_ = 0, frame_request_ = 0;  // the request in force, summed over the frame's ticks; mean
+  uint8_t frame_region_ = 0;  // the scan region the modes gave with this frame's requests
+  bool frame_mixed_ = false;  // the region changed within the frame
 
   // Scoring accumulators.
   double err_sq_ = 0, err_true_sq_ = 0, noise_sq_ = 0;
   uint64_t scored_ = 0;
+  uint64_t irregular_ = 0;  // scanning frames of far from one period's gyro samples (slipped ticks)
   uint64_t interrupted_ = 0;  // scanning frames whose request carried no region (the modes held the rate at 0)
   double peak_rate_ = 0, rw_max_abs_ = 0;
   uint32_t scan_start_half_scans_ = 0, last_half_scans_ = 0;
