@@ -4,13 +4,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <string>
+
+#include "tests/command_line.hpp"
 
 namespace {
 
@@ -21,20 +19,17 @@ using ::testing::Not;
 const std::string kSource = GONDOLA_SOURCE_DIR;
 const std::string kGondola = GONDOLA_BIN;
 
-struct Result {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
+using Result = gondola::testing::CommandResult;
 
 Result gondola(const std::string& args) {
-  Result r;
-  FILE* p = popen(("cd " + kSource + " && " + kGondola + " " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int w = pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
+  return gondola::testing::run_command("cd " + kSource + " && " + kGondola + " " + args);
+}
+
+// `args` ends at argument checking: exit status 2 and `message` in what it printed.
+void expect_usage_error(const std::string& args, const std::string& message) {
+  const Result r = gondola(args);
+  EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+  EXPECT_THAT(r.out, HasSubstr(message)) << args;
 }
 
 // What no message to an operator may contain: a C++ library's words instead of ours.
@@ -45,61 +40,45 @@ auto NoLibraryText() {
 
 TEST(CliErrors, ANumberTooLargeForItsTypeIsRefusedNotWrappedRound) {
   // 4294967297 = 2^32 + 1 once read as domain 1; 4294968896 = 2^32 + 1600 as a 1600 px figure.
-  Result r = gondola("run deploy/sim.xml --realtime --duration 0.1 --domain 4294967297");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--domain 4294967297: expected a whole number in 0..232"));
-  r = gondola("coverage --out /tmp/cli-errors-test --hours 0.01 --width 4294968896");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--width 4294968896: expected a whole number in 200..8000"));
-  r = gondola("coverage --out /tmp/cli-errors-test --hours 0.01 --nside 99999999999999999999");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--nside 99999999999999999999: too large a number"));
-  r = gondola("bench timing --seconds 0.1 --priority 4294967376");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--priority 4294967376: expected a whole number in 1..99"));
+  expect_usage_error("run deploy/sim.xml --realtime --duration 0.1 --domain 4294967297",
+                     "--domain 4294967297: expected a whole number in 0..232");
+  expect_usage_error("coverage --out /tmp/cli-errors-test --hours 0.01 --width 4294968896",
+                     "--width 4294968896: expected a whole number in 200..8000");
+  expect_usage_error("coverage --out /tmp/cli-errors-test --hours 0.01 --nside 99999999999999999999",
+                     "--nside 99999999999999999999: too large a number");
+  expect_usage_error("bench timing --seconds 0.1 --priority 4294967376",
+                     "--priority 4294967376: expected a whole number in 1..99");
 }
 
 TEST(CliErrors, OutOfRangeIntegersNameTheRange) {
-  Result r = gondola("bench timing --seconds 0.1 --cpu 4096");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--cpu 4096: expected a whole number in -1.."));
-  r = gondola("topic echo plant.pointing --count -1 --domain 9");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--count -1: expected a whole number in 0.."));
+  expect_usage_error("bench timing --seconds 0.1 --cpu 4096", "--cpu 4096: expected a whole number in -1..");
+  expect_usage_error("topic echo plant.pointing --count -1 --domain 9", "--count -1: expected a whole number in 0..");
 }
 
 TEST(CliErrors, NumbersAreDecimalOnly) {
   // strtod alone reads 0x10 as 16 and skips leading blanks.
-  Result r = gondola("sky --lat 0x10 --lon 166.67 --utc 2015-01-02T00:00:00Z --sun");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--lat 0x10: expected a finite number in -90..90"));
-  r = gondola("param set modes max_accel_dps2 ' 0.5' --domain 9");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("VALUE  0.5: expected a finite number"));
+  expect_usage_error("sky --lat 0x10 --lon 166.67 --utc 2015-01-02T00:00:00Z --sun",
+                     "--lat 0x10: expected a finite number in -90..90");
+  expect_usage_error("param set modes max_accel_dps2 ' 0.5' --domain 9", "VALUE  0.5: expected a finite number");
 }
 
 TEST(CliErrors, AModeWithoutItsRequiredOptionsIsRefusedNotSentWithZeros) {
   // A goto without --az was sent as a goto to azimuth 0 (the message field's default).
-  Result r = gondola("cmd mode goto --el 40 --to modes --domain 9");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("mode goto needs --az (its required options: --az V --el V)"));
-  r = gondola("cmd mode sine_scan --center 225 --amplitude 45 --el 35 --to modes --domain 9");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("mode sine_scan needs --accel"));
+  expect_usage_error("cmd mode goto --el 40 --to modes --domain 9",
+                     "mode goto needs --az (its required options: --az V --el V)");
+  expect_usage_error("cmd mode sine_scan --center 225 --amplitude 45 --el 35 --to modes --domain 9",
+                     "mode sine_scan needs --accel");
 }
 
 TEST(CliErrors, AnEmptyDeploymentNameIsAUsageError) {
   for (const std::string command : {"run ''", "check ''"}) {
-    const Result r = gondola(command);
-    EXPECT_EQ(r.status, 2) << r.out;
-    EXPECT_THAT(r.out, HasSubstr("expected one deployment file, e.g. deploy/sim.xml")) << command;
+    expect_usage_error(command, "expected one deployment file, e.g. deploy/sim.xml");
   }
 }
 
 TEST(CliErrors, AnOptionGivenTwiceIsRefused) {
-  const Result r = gondola("cmd mode stop --to modes --to pivot --domain 9");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--to is given twice (modes and pivot); give it once"));
+  expect_usage_error("cmd mode stop --to modes --to pivot --domain 9",
+                     "--to is given twice (modes and pivot); give it once");
 }
 
 TEST(CliErrors, AnOutputDirectoryThatCannotBeMadeIsRefusedBeforeTheWork) {
@@ -128,19 +107,14 @@ TEST(CliErrors, ACommandRefusedBeforeItStartsLeavesNoOutputDirectory) {
 TEST(CliErrors, AnEmptyOutputDirectoryIsRefusedNotTakenForTheRoot) {
   // `--out ""` once wrote /elevation.csv.
   for (const std::string command : {"preview elevation", "preview scan", "coverage --hours 0.01", "run deploy/sim.xml"}) {
-    const Result r = gondola(command + " --out ''");
-    EXPECT_EQ(r.status, 2) << command << ": " << r.out;
-    EXPECT_THAT(r.out, HasSubstr("--out needs a directory name")) << command;
+    expect_usage_error(command + " --out ''", "--out needs a directory name");
   }
 }
 
 TEST(CliErrors, RealTimeOptionsOnSimulatedTimeAreRefusedNotIgnored) {
-  Result r = gondola("run deploy/sim.xml --duration 0.1 --domain 5");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--domain applies to real time only: add --realtime"));
-  r = gondola("run deploy/sim.xml --duration 0.1 --no-dds");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--no-dds applies to real time only"));
+  expect_usage_error("run deploy/sim.xml --duration 0.1 --domain 5",
+                     "--domain applies to real time only: add --realtime");
+  expect_usage_error("run deploy/sim.xml --duration 0.1 --no-dds", "--no-dds applies to real time only");
 }
 
 TEST(CliErrors, RunHelpListsTheScenarios) {
@@ -170,12 +144,10 @@ TEST(CliErrors, AUsageErrorIsFollowedByTheSynopsisNotTheWholeHelp) {
 }
 
 TEST(CliErrors, RangeMessagesShowTheRangeAsWritten) {
-  Result r = gondola("sky --lat -77.85 --lon 166.67 --utc 2015-01-02T00:00:00Z --radec 10 -100");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--radec DEC -100: expected a number in -90..90\n"));
-  r = gondola("coverage --out /tmp/cli-errors-test --hours 0.01 --box 0 -100 0 0 0 0 0 0");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("--box DEC1 -100: expected a number in -90..90\n"));
+  expect_usage_error("sky --lat -77.85 --lon 166.67 --utc 2015-01-02T00:00:00Z --radec 10 -100",
+                     "--radec DEC -100: expected a number in -90..90\n");
+  expect_usage_error("coverage --out /tmp/cli-errors-test --hours 0.01 --box 0 -100 0 0 0 0 0 0",
+                     "--box DEC1 -100: expected a number in -90..90\n");
 }
 
 TEST(CliErrors, AComponentParameterRefusalNamesItOnce) {

@@ -24,6 +24,7 @@
 #include <gondola/msg/modes.h>
 
 #include "runtime/clock.hpp"
+#include "tests/command_line.hpp"
 #include "runtime/dds/discovery.hpp"
 #include "runtime/dds/glue.hpp"
 #include "runtime/dds/participant.hpp"
@@ -39,22 +40,10 @@ const std::string kGondola = GONDOLA_BIN;
 constexpr int kDomain = 186;
 const std::string kDomainArg = " --domain 186";
 
-struct Result {
-  int status = -1;
-  std::string out;
-};
+using Result = gondola::testing::CommandResult;
 
-// Runs a gondola command line to completion (each has its own --timeout), stdout and stderr together.
-Result gondola(const std::string& args) {
-  Result r;
-  FILE* p = popen((kGondola + " " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int w = pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
-}
+// Runs a gondola command line to completion (each has its own --timeout).
+Result gondola(const std::string& args) { return gondola::testing::run_command(kGondola + " " + args); }
 
 // pcm as its own OS process for the whole test suite, and the plant's pointing solution at 100 Hz.
 class GroundTools : public ::testing::Test {

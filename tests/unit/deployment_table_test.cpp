@@ -16,6 +16,7 @@
 
 #include "app/deployment_check.hpp"
 #include "app/registry_all.hpp"
+#include "tests/command_line.hpp"
 
 namespace gondola {
 namespace {
@@ -94,20 +95,10 @@ TEST(BrokenDeploymentTable, EachBreaksTheValidOneThatPassesEveryCheck) {
 }
 
 // The gondola executable, run from tests/data so that its messages name files as the table does.
-struct Outcome {
-  int status;
-  std::string output;  // stdout and stderr
-};
+using Outcome = gondola::testing::CommandResult;
 
 Outcome gondola(const std::string& arguments) {
-  const std::string command = "cd '" + kData.string() + "' && '" GONDOLA_EXECUTABLE "' " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string output;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  return gondola::testing::run_command("cd '" + kData.string() + "' && '" GONDOLA_EXECUTABLE "' " + arguments);
 }
 
 TEST(GondolaCheck, AcceptsEveryShippedDeployment) {
@@ -116,8 +107,8 @@ TEST(GondolaCheck, AcceptsEveryShippedDeployment) {
     if (entry.path().extension() != ".xml" || entry.path().filename() == "qos.xml") continue;
     ++deployments;
     const Outcome o = gondola("check '" + entry.path().string() + "'");
-    EXPECT_EQ(o.status, 0) << entry.path() << "\n" << o.output;
-    EXPECT_EQ(o.output.rfind("ok: ", 0), 0u) << o.output;
+    EXPECT_EQ(o.status, 0) << entry.path() << "\n" << o.out;
+    EXPECT_EQ(o.out.rfind("ok: ", 0), 0u) << o.out;
   }
   EXPECT_GE(deployments, 2);  // sim.xml and demo.xml at least
 }
@@ -135,7 +126,7 @@ TEST(GondolaCheck, EveryCommandExitsTwoOnABrokenDeploymentBeforeStartingAnything
         "launch " + file + " --duration 1 --out '" + out.string() + "'"}) {
     const Outcome o = gondola(command);
     EXPECT_EQ(o.status, 2) << command;
-    EXPECT_EQ(o.output, problem) << command;
+    EXPECT_EQ(o.out, problem) << command;
     EXPECT_FALSE(fs::exists(out)) << command << " created " << out;
   }
   fs::remove_all(out);
@@ -147,14 +138,14 @@ TEST(GondolaLaunch, RefusesADomainOrAnOutputDirectoryItCannotUse) {
   const fs::path out = fs::temp_directory_path() / ("gondola-table-launch-" + std::to_string(getpid()));
   fs::remove_all(out);
   const Outcome domain = gondola("launch valid.xml --domain 4294967296 --duration 1 --out '" + out.string() + "'");
-  EXPECT_EQ(domain.status, 2) << domain.output;
-  EXPECT_NE(domain.output.find("--domain must be a DDS domain id in 0..232"), std::string::npos) << domain.output;
-  EXPECT_FALSE(fs::exists(out)) << "a launch started: " << domain.output;
+  EXPECT_EQ(domain.status, 2) << domain.out;
+  EXPECT_NE(domain.out.find("--domain must be a DDS domain id in 0..232"), std::string::npos) << domain.out;
+  EXPECT_FALSE(fs::exists(out)) << "a launch started: " << domain.out;
   const Outcome dir = gondola("launch valid.xml --duration 1 --out /proc/gondola-no-such-dir");
-  EXPECT_EQ(dir.status, 2) << dir.output;
-  EXPECT_NE(dir.output.find("--out /proc/gondola-no-such-dir: cannot create the directory"), std::string::npos)
-      << dir.output;
-  EXPECT_EQ(dir.output.find("filesystem error"), std::string::npos) << dir.output;
+  EXPECT_EQ(dir.status, 2) << dir.out;
+  EXPECT_NE(dir.out.find("--out /proc/gondola-no-such-dir: cannot create the directory"), std::string::npos)
+      << dir.out;
+  EXPECT_EQ(dir.out.find("filesystem error"), std::string::npos) << dir.out;
   fs::remove_all(out);
 }
 

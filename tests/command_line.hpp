@@ -1,0 +1,30 @@
+#pragma once
+// Runs a shell command line to its end, as the tests of build/gondola need: its exit status
+// (-1 if it did not exit) and what it printed, stdout and stderr together.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+namespace gondola::testing {
+
+struct CommandResult {
+  int status = -1;
+  std::string out;
+};
+
+inline CommandResult run_command(const std::string& command_line) {
+  CommandResult r;
+  FILE* pipe = popen((command_line + " 2>&1").c_str(), "r");
+  if (!pipe) {
+    r.out = "popen failed: " + command_line;
+    return r;
+  }
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.out.append(buffer, n);
+  const int w = pclose(pipe);
+  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
+  return r;
+}
+
+}  // namespace gondola::testing
