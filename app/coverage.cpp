@@ -91,7 +91,7 @@ Result run(const Options& o) {
   testing::Harness h;
   auto& pointing_in = h.drive(modes.pointing);
   auto& command = h.drive(modes.command);
-  clock.sky.connect(modes.sky, false);
+  clock.sky.connect(modes.sky, Link::same_thread);
   auto& az_request = h.watch(modes.az_rate_request);
   auto& el_request = h.watch(modes.el_request);
   auto& acks = h.collect(modes.ack);

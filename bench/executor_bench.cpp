@@ -37,7 +37,7 @@ void BM_SimulatedExecutorChain(benchmark::State& state) {
   Task task("fast", Rate::parse("13000"));
   for (int i = 0; i < n; ++i) {
     chain.push_back(std::make_unique<Relay>(std::string("r").append(std::to_string(i))));
-    if (i > 0) chain[i - 1]->out.connect(chain[i]->in, false);
+    if (i > 0) chain[i - 1]->out.connect(chain[i]->in, Link::same_thread);
     chain.back()->start();
     task.add(*chain.back());
   }

@@ -209,8 +209,9 @@ Assembly::Assembly(const DeploymentSpec& spec, const Registry& registry, const s
     if (from && to) {
       auto* out = static_cast<OutputBase*>(from->find_port(c.from.port));
       auto* in = static_cast<InputBase*>(to->find_port(c.to.port));
-      const bool cross = threading == Threading::thread_per_task && task_of(from->name()) != task_of(to->name());
-      out->connect(*in, cross);
+      const bool same_task = task_of(from->name()) == task_of(to->name());
+      out->connect(*in, same_task ? Link::same_task
+                                  : threading == Threading::thread_per_task ? Link::cross_thread : Link::same_thread);
     } else if (from) {
       remote_.push_back(RemoteEndpoint{&c, from->find_port(c.from.port), true});
     } else {

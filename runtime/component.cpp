@@ -53,7 +53,7 @@ void Component::start() {
 
 void Component::step(const Tick& tick) {
   now_ns_ = tick.time_ns;
-  for (auto* in : inputs_) in->refresh();
+  for (auto* in : inputs_) in->refresh(tick.period_ns);
   on_step(tick);
 }
 

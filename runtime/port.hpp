@@ -5,6 +5,9 @@
 //  - QueuedInput<T>: a bounded queue, every sample kept in order (commands).
 // Inside one thread an Input reads the Output's storage directly; across threads each Input owns
 // a lock-free channel (triple buffer, or SPSC queue for QueuedInput) that one writer fills.
+// An Input fed by a component of its own task ages in that task's steps, not in time: when the
+// task is late (a slip, the host pausing the machine), its components' samples to each other are
+// exactly as fresh as they were, and only links between tasks or processes can go stale.
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -60,6 +63,13 @@ class PortBase {
 
 enum class InputKind { Sampled, Queued };
 
+// How the two ends of a connection run, which decides how the input reads and ages its samples.
+enum class Link {
+  same_thread,   // read in place, aged in time (simulated time: every task on one thread)
+  same_task,     // read in place, aged in the task's own steps (a late step is not a lost link)
+  cross_thread,  // a lock-free channel, aged in time since arrival
+};
+
 class InputBase : public PortBase {
  public:
   InputBase(Component& owner, std::string name, const std::string& type_name, InputKind kind);
@@ -68,7 +78,8 @@ class InputBase : public PortBase {
   // Claims the input for one writer; a second connection is a deployment error.
   void mark_connected(const std::string& by);
   const std::string& connected_from() const { return connected_from_; }
-  virtual void refresh() = 0;  // called by the runtime before each step of the owner
+  // Called by the runtime before each step of the owner, with the owner's task period.
+  virtual void refresh(int64_t period_ns) = 0;
 
   // Sampled inputs: a sample older than this is stale. Set by the component, overridable per connection.
   int64_t stale_after_ns() const { return stale_after_ns_; }
@@ -90,7 +101,7 @@ class OutputBase : public PortBase {
  public:
   OutputBase(Component& owner, std::string name, const std::string& type_name);
   // Connects to an input of the same message type (checked by the caller by type name).
-  virtual void connect(InputBase& input, bool cross_thread) = 0;
+  virtual void connect(InputBase& input, Link link) = 0;
   uint64_t writes() const { return seq_; }
 
  protected:
@@ -109,13 +120,14 @@ class Input final : public InputBase {
   const T& value() const { return current_->msg; }
   const T* operator->() const { return &current_->msg; }
   int64_t age_ns() const {
-    return has_value() ? now_ns() - current_->arrival_ns : std::numeric_limits<int64_t>::max();
+    if (!has_value()) return std::numeric_limits<int64_t>::max();
+    return same_task_ ? task_age_ns_ : now_ns() - current_->arrival_ns;
   }
   // No sample yet, or the newest is older than the limit (set by the component, overridable per connection).
   bool stale() const { return age_ns() > stale_after_ns_; }
   bool updated() const { return updated_; }  // a new sample arrived since the previous step
 
-  void refresh() override {
+  void refresh(int64_t period_ns) override {
     if (channel_) {
       // The channel says what is new: a writer in another process restarts its seq from 1.
       updated_ = channel_->read(local_);
@@ -124,11 +136,23 @@ class Input final : public InputBase {
       updated_ = has_value() && seq != last_seq_;
       last_seq_ = seq;
     }
+    if (same_task_ && has_value()) {
+      // Written earlier in this step (stamped now), or at the task's previous step; one period
+      // more for each step that brought nothing new, however late those steps were.
+      if (updated_) {
+        task_age_ns_ = current_->msg.header().stamp_ns() == now_ns() ? 0 : period_ns;
+      } else {
+        task_age_ns_ += period_ns;
+      }
+    }
     if (connected() && stale()) ++stale_steps_;
   }
 
   // Wiring, done before start: read an output of the same thread in place ...
-  void bind_direct(const Stamped<T>* source) { current_ = source; }
+  void bind_direct(const Stamped<T>* source, bool same_task) {
+    current_ = source;
+    same_task_ = same_task;
+  }
   // ... or own a channel that one writer in another thread (an Output, or the DDS bridge) fills.
   TripleBuffer<Stamped<T>>& channel() {
     if (!channel_) channel_ = std::make_unique<TripleBuffer<Stamped<T>>>();
@@ -141,6 +165,8 @@ class Input final : public InputBase {
   std::unique_ptr<TripleBuffer<Stamped<T>>> channel_;
   uint64_t last_seq_ = 0;
   bool updated_ = false;
+  bool same_task_ = false;
+  int64_t task_age_ns_ = 0;
 };
 
 template <Message T>
@@ -165,7 +191,7 @@ class QueuedInput final : public InputBase {
     if (!external_) external_ = std::make_unique<SpscQueue<Stamped<T>>>(queue_.capacity());
     return *external_;
   }
-  void refresh() override {}
+  void refresh(int64_t) override {}
 
  private:
   SpscQueue<Stamped<T>> queue_;
@@ -191,13 +217,13 @@ class Output final : public OutputBase {
   const Stamped<T>& latest() const { return latest_; }
   bool written() const { return seq_ > 0; }
 
-  void connect(InputBase& input, bool cross_thread) override {
+  void connect(InputBase& input, Link link) override {
     if (auto* sampled = dynamic_cast<Input<T>*>(&input)) {
       sampled->mark_connected(full_name());
-      if (cross_thread) {
+      if (link == Link::cross_thread) {
         channels_.push_back(&sampled->channel());
       } else {
-        sampled->bind_direct(&latest_);
+        sampled->bind_direct(&latest_, link == Link::same_task);
       }
     } else if (auto* queued = dynamic_cast<QueuedInput<T>*>(&input)) {
       queued->mark_connected(full_name());

@@ -27,27 +27,27 @@ class Harness final : public Component {
   template <Message T>
   Output<T>& drive(Input<T>& target) {
     auto* out = own(std::make_unique<Output<T>>(*this, "drive_" + target.full_name()));
-    out->connect(target, false);
+    out->connect(target, Link::same_thread);
     return *out;
   }
   template <Message T>
   Output<T>& drive(QueuedInput<T>& target) {
     auto* out = own(std::make_unique<Output<T>>(*this, "drive_" + target.full_name()));
-    out->connect(target, false);
+    out->connect(target, Link::same_thread);
     return *out;
   }
   // Latest value of an output, with its age seen from the harness's time.
   template <Message T>
   Input<T>& watch(Output<T>& source) {
     auto* in = own(std::make_unique<Input<T>>(*this, "watch_" + source.full_name(), INT64_MAX));
-    source.connect(*in, false);
+    source.connect(*in, Link::same_thread);
     return *in;
   }
   // Every sample of an output, in order (pop them).
   template <Message T>
   QueuedInput<T>& collect(Output<T>& source, std::size_t capacity = 4096) {
     auto* in = own(std::make_unique<QueuedInput<T>>(*this, "collect_" + source.full_name(), capacity));
-    source.connect(*in, false);
+    source.connect(*in, Link::same_thread);
     return *in;
   }
 

@@ -36,8 +36,8 @@ TEST(Allocation, NoHeapAllocationInsidePeriodicSteps) {
   signal::SineSource src("src");
   signal::LowPassFilter filter("filter");
   Noisy noisy("noisy");
-  src.out.connect(filter.in, false);
-  filter.out.connect(noisy.in, false);
+  src.out.connect(filter.in, Link::same_thread);
+  filter.out.connect(noisy.in, Link::same_thread);
   Task fast("fast", Rate::parse("13000")), frame("frame", Rate::parse("120"));
   fast.add(src);
   frame.add(filter);

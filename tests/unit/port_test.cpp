@@ -81,6 +81,55 @@ TEST(SampledInput, UpdatedOnlyOnTheStepAfterANewSample) {
   EXPECT_TRUE(sink.level.updated());
 }
 
+// A component of the same task: the writer steps every time the reader does, so a late step
+// (a slip, the host pausing the machine) ages nothing; only steps without a new sample do.
+class Source final : public Component {
+ public:
+  explicit Source(std::string name) : Component(std::move(name)) {}
+  Output<msg::Scalar> out{*this, "out"};
+  bool writing = true;
+
+ protected:
+  void on_step(const Tick&) override {
+    if (writing) out.write(scalar(1.0));
+  }
+};
+
+TEST(SampledInput, FromTheSameTaskAgesInStepsNotInTime) {
+  Source before("before"), after("after");
+  Sink fed_forward("fed_forward"), fed_back("fed_back");
+  before.out.connect(fed_forward.level, Link::same_task);  // written earlier in the step
+  after.out.connect(fed_back.level, Link::same_task);      // written later in the step
+  for (int64_t ms : {0, 1, 2, 50}) {                        // 2 -> 50: a 48 ms stall
+    before.step(at_ms(ms));
+    fed_forward.step(at_ms(ms));
+    fed_back.step(at_ms(ms));
+    after.step(at_ms(ms));
+  }
+  EXPECT_EQ(fed_forward.level.age_ns(), 0);
+  EXPECT_EQ(fed_back.level.age_ns(), 1'000'000);  // one period, not 48 ms
+  EXPECT_FALSE(fed_back.level.stale());
+  // A writer that stops writing ages its reader by one period a step, as a late link would.
+  after.writing = false;
+  for (int64_t ms = 51; ms <= 61; ++ms) {  // last written at 50
+    fed_back.step(at_ms(ms));
+    after.step(at_ms(ms));
+  }
+  EXPECT_EQ(fed_back.level.age_ns(), 11'000'000);
+  EXPECT_TRUE(fed_back.level.stale());
+}
+
+TEST(SampledInput, FromAnotherTaskAgesInTime) {
+  Source source("source");
+  Sink sink("sink");
+  source.out.connect(sink.level, Link::same_thread);
+  source.step(at_ms(2));
+  sink.step(at_ms(2));
+  sink.step(at_ms(14));  // the writer's task did not run since: 12 ms
+  EXPECT_EQ(sink.level.age_ns(), 12'000'000);
+  EXPECT_TRUE(sink.level.stale());
+}
+
 TEST(SampledInput, AcceptsExactlyOneWriter) {
   Sink sink("sink");
   testing::Harness h;
@@ -111,7 +160,7 @@ TEST(Output, RefusesAnInputOfAnotherType) {
   Sink sink("sink");
   testing::Harness h;
   Output<msg::Scalar> wrong(h, "wrong");
-  EXPECT_THROW(wrong.connect(sink.commands, false), std::logic_error);
+  EXPECT_THROW(wrong.connect(sink.commands, Link::same_thread), std::logic_error);
 }
 
 // Two fields written equal; a torn read would see them differ.
@@ -119,7 +168,7 @@ TEST(CrossThreadInput, NeverTearsAndNeverGoesBack) {
   Sink sink("sink");
   testing::Harness h;
   Output<msg::Scalar> out(h, "out");
-  out.connect(sink.level, /*cross_thread=*/true);
+  out.connect(sink.level, Link::cross_thread);
   constexpr int kWrites = 200000;
   std::thread writer([&] {
     for (int i = 1; i <= kWrites; ++i) out.write(scalar(i));

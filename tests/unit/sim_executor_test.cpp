@@ -116,11 +116,11 @@ std::vector<double> run_chain(uint64_t seed) {
   Reason r{};
   src.set_parameter("noise", 0.3, SetOrigin::deployment, r);
   src.set_parameter("seed", static_cast<double>(seed), SetOrigin::deployment, r);
-  src.out.connect(filter.in, false);
+  src.out.connect(filter.in, Link::same_thread);
   std::vector<double> out;
   class Tap final : public Component {
    public:
-    Tap(signal::LowPassFilter& f, std::vector<double>& out) : Component("tap"), out_(out) { f.out.connect(in, false); }
+    Tap(signal::LowPassFilter& f, std::vector<double>& out) : Component("tap"), out_(out) { f.out.connect(in, Link::same_thread); }
     Input<msg::Scalar> in{*this, "in", INT64_MAX};
 
    protected:

@@ -98,7 +98,7 @@ TEST(ObservingModesAllocation, NoHeapAllocationInsideScienceScanSteps) {
   auto& az = h.watch(modes.az_rate_request);
   auto& el = h.watch(modes.el_request);
   auto& acks = h.collect(modes.ack);
-  modes.track.connect(plate.track, false);
+  modes.track.connect(plate.track, Link::same_thread);
   auto& hwp_status = h.watch(plate.status);
   modes.start();
   plate.start();
