@@ -22,6 +22,7 @@
 #include "app/report_json.hpp"
 #include "app/runner.hpp"
 #include "runtime/assembly.hpp"
+#include "runtime/cpu_placement.hpp"
 #include "runtime/deployment.hpp"
 #include "sim/closed_loop/scenario_file.hpp"
 #include "runtime/fixed_text.hpp"
@@ -238,6 +239,8 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
 
   install_stop_handlers();
   signal(SIGPIPE, SIG_IGN);
+  // The launcher's own thread stays off this host's real-time CPUs too (each child applies its own).
+  keep_off(reserved_cpus(spec, options.host.empty() ? "" : children.front().spec->name));
   const auto t0 = Clock::now();
   for (auto& c : children) start_child(c, options, domain);
   if (!options.quiet) {

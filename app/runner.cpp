@@ -11,6 +11,7 @@
 #include "app/report_json.hpp"
 #include "runtime/assembly.hpp"
 #include "runtime/clock.hpp"
+#include "runtime/cpu_placement.hpp"
 #include "runtime/dds/bridge.hpp"
 #include "runtime/deployment.hpp"
 #include "runtime/rt_executor.hpp"
@@ -100,6 +101,14 @@ void run_simulated(Assembly& assembly, double duration_s, const RunOptions& opti
 
 void run_realtime(Assembly& assembly, double duration_s, const RunOptions& options, nlohmann::json& events,
                   nlohmann::json& report) {
+  // Before any thread exists (DDS's, the bridge's, the tasks'): they all inherit this CPU set.
+  const std::set<int> reserved = reserved_cpus(assembly.spec(), options.process);
+  const CpuPlacement placement = keep_off(reserved);
+  report["cpus"] = {{"reserved_for_realtime", reserved}, {"other_threads_on", placement.allowed}};
+  if (!placement.note.empty()) {
+    report["cpus"]["note"] = placement.note;
+    if (!options.quiet) std::fprintf(stderr, "gondola: warning: %s\n", placement.note.c_str());
+  }
   RealtimeExecutor executor;
   for (const auto& t : assembly.tasks()) executor.add(*t);
 

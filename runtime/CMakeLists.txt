@@ -10,6 +10,7 @@ add_library(gondola_runtime STATIC
   rate.cpp
   registry.cpp
   rt_executor.cpp
+  cpu_placement.cpp
   sim_executor.cpp
   task.cpp
   type_name.cpp
