@@ -165,10 +165,15 @@ void run_realtime(Assembly& assembly, double duration_s, const RunOptions& optio
   if (bridge) {
     bridge->stop();
     nlohmann::json topics = nlohmann::json::array();
-    for (const auto& s : bridge->stats())
-      topics.push_back({{"topic", s.topic}, {"type", s.type}, {"direction", s.direction}, {"reliable", s.reliable},
-                        {"samples", s.samples}, {"lost", s.lost}, {"dropped", s.dropped},
-                        {"duplicates", s.duplicates}, {"writer_restarts", s.restarts}});
+    for (const auto& s : bridge->stats()) {
+      nlohmann::json t = {{"topic", s.topic}, {"type", s.type}, {"direction", s.direction}, {"reliable", s.reliable},
+                          {"samples", s.samples}, {"lost", s.lost}, {"dropped", s.dropped},
+                          {"duplicates", s.duplicates}, {"writer_restarts", s.restarts}};
+      if (s.direction == "in" && s.samples > 0)
+        t["age_us"] = {{"p50", s.age_p50_ns * 1e-3}, {"p99", s.age_p99_ns * 1e-3}, {"max", s.age_max_ns * 1e-3},
+                       {"max_at_s", s.age_max_at_ns * 1e-9}};
+      topics.push_back(t);
+    }
     report["dds"] = topics;
   } else {
     drain_events(assembly.components(), events, options.quiet);

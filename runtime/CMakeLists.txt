@@ -11,6 +11,7 @@ add_library(gondola_runtime STATIC
   registry.cpp
   rt_executor.cpp
   cpu_placement.cpp
+  doorbell.cpp
   sim_executor.cpp
   task.cpp
   type_name.cpp

@@ -13,3 +13,15 @@ inline int64_t monotonic_ns() {
 }
 
 }  // namespace gondola
+
+namespace gondola {
+
+// CLOCK_REALTIME in ns: the clock of DDS source timestamps, which is what a sample's age across
+// processes (and, with synchronised clocks, across hosts) is measured on.
+inline int64_t wall_ns() {
+  timespec ts;
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
+}  // namespace gondola

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/doorbell.hpp"
 #include "runtime/spsc_queue.hpp"
 #include "runtime/triple_buffer.hpp"
 #include "runtime/type_name.hpp"
@@ -212,6 +213,7 @@ class Output final : public OutputBase {
     latest_.arrival_ns = now_ns();
     for (auto* channel : channels_) channel->write(latest_);
     for (auto* queue : queues_) queue->push(latest_);
+    for (auto& tap : taps_) tap.offer(latest_);
   }
 
   const Stamped<T>& latest() const { return latest_; }
@@ -234,19 +236,36 @@ class Output final : public OutputBase {
     }
   }
 
-  // A queue that receives every sample, for a consumer outside the component graph (DDS bridge,
-  // telemetry tap, recorder). Created before start; the consumer pops from its own thread.
-  SpscQueue<Stamped<T>>& add_tap(std::size_t capacity) {
-    taps_.push_back(std::make_unique<SpscQueue<Stamped<T>>>(capacity));
-    queues_.push_back(taps_.back().get());
-    return *taps_.back();
+  // A queue for a consumer outside the component graph (the DDS bridge, a recorder), popped from
+  // its own thread. It receives every sample, or with `min_interval_ns` > 0 at most one per
+  // interval of stamp time (a telemetry tap decimated here, so a 13 kHz port hands over 10 a
+  // second, not 13 000); `bell`, if given, is rung after each sample handed over.
+  // Created before start.
+  SpscQueue<Stamped<T>>& add_tap(std::size_t capacity, int64_t min_interval_ns = 0, Doorbell* bell = nullptr) {
+    taps_.push_back(Tap{std::make_unique<SpscQueue<Stamped<T>>>(capacity), min_interval_ns, kNever, bell});
+    return *taps_.back().queue;
   }
 
  private:
+  struct Tap {
+    std::unique_ptr<SpscQueue<Stamped<T>>> queue;
+    int64_t min_interval_ns;
+    int64_t last_ns;
+    Doorbell* bell;
+
+    void offer(const Stamped<T>& s) {
+      const int64_t stamp = s.msg.header().stamp_ns();
+      if (min_interval_ns > 0 && last_ns != kNever && stamp - last_ns < min_interval_ns) return;
+      last_ns = stamp;
+      queue->push(s);
+      if (bell) bell->ring();
+    }
+  };
+
   Stamped<T> latest_;
   std::vector<TripleBuffer<Stamped<T>>*> channels_;
   std::vector<SpscQueue<Stamped<T>>*> queues_;
-  std::vector<std::unique_ptr<SpscQueue<Stamped<T>>>> taps_;
+  std::vector<Tap> taps_;
 };
 
 }  // namespace gondola

@@ -6,6 +6,9 @@
 #include <ctime>
 #include <stdexcept>
 
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -24,11 +27,6 @@ const TypeGlue& glue_for(const std::string& type_name, const std::string& where)
   const TypeGlue* g = find_glue(type_name);
   if (!g) throw std::runtime_error(where + ": no DDS type support for " + type_name + " (is it declared in idl/?)");
   return *g;
-}
-
-void sleep_ns(int64_t ns) {
-  timespec ts{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
-  nanosleep(&ts, nullptr);
 }
 
 void fill_timing(msg::TaskTiming& t, const Task& task) {
@@ -80,11 +78,7 @@ Bridge::Bridge(Assembly& assembly, BridgeOptions options)
     for (InputBase* in : c->inputs())
       if (in->kind() == InputKind::Queued) add_inbound(*in, "cmd/" + in->full_name(), true);
     for (OutputBase* out : c->outputs())
-      if (out->type_name() == type_name_of<msg::CommandAck>()) {
-        bool already = false;
-        for (const auto& o : out_) already = already || o.glue->topic() == out->full_name();
-        if (!already) add_outbound(*out, out->full_name(), 0);
-      }
+      if (out->type_name() == type_name_of<msg::CommandAck>()) add_outbound(*out, out->full_name(), 0);
   }
   heartbeat_ = participant_.writer("gondola/heartbeat", glue_for(type_name_of<msg::Heartbeat>(), "heartbeat"));
   timing_ = participant_.writer("gondola/timing", glue_for(type_name_of<msg::TaskTiming>(), "timing"));
@@ -162,53 +156,110 @@ void Bridge::publish_links() {
     c.samples(s.samples);
     c.lost(s.lost);
     c.dropped(s.dropped);
+    c.age_p50_us(static_cast<double>(s.age_p50_ns) * 1e-3);
+    c.age_p99_us(static_cast<double>(s.age_p99_ns) * 1e-3);
+    c.age_max_us(static_cast<double>(s.age_max_ns) * 1e-3);
     links_->write(&c);
   }
 }
 
 Bridge::~Bridge() { stop(); }
 
+// One writer per topic: an output feeding several inputs of another process is sent once.
 void Bridge::add_outbound(OutputBase& port, const std::string& topic, int64_t min_interval_ns) {
+  for (const auto& o : out_)
+    if (o.glue->topic() == topic) return;
   const TypeGlue& g = glue_for(port.type_name(), port.full_name());
-  out_.push_back(OutEndpoint{g.outbound(port, participant_.writer(topic, g), topic, min_interval_ns), &g});
+  out_.push_back(OutEndpoint{g.outbound(port, participant_.writer(topic, g), topic, min_interval_ns, &doorbell_), &g});
 }
 
+// One reader per topic, feeding every input of this process that the topic's output connects to.
 void Bridge::add_inbound(InputBase& port, const std::string& topic, bool external) {
+  for (auto& i : in_)
+    if (i.glue->topic() == topic) return i.glue->feed(port, external);
   const TypeGlue& g = glue_for(port.type_name(), port.full_name());
-  in_.push_back(InEndpoint{g.inbound(port, participant_.reader(topic, g), topic, external), &g});
+  in_.push_back(InEndpoint{g.inbound(participant_.reader(topic, g), topic), &g});
+  in_.back().glue->feed(port, external);
 }
 
 void Bridge::start() {
-  if (thread_.joinable()) return;
+  if (in_thread_.joinable()) return;
   stop_ = false;
   started_ns_ = monotonic_ns();
   next_health_ns_ = started_ns_;
-  thread_ = std::thread([this] { run(); });
+  stamp_to_wall_ns_ = wall_ns() - options_.now_ns();
+  waitset_ = std::make_unique<fdds::WaitSet>();
+  stop_condition_ = std::make_unique<fdds::GuardCondition>();
+  waitset_->attach_condition(*stop_condition_);
+  auto attach = [&](fdds::DataReader* r) {
+    if (!r) return;
+    r->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
+    waitset_->attach_condition(r->get_statuscondition());
+  };
+  for (auto& in : in_) {
+    in.glue->count_ages_from(wall_ns());
+    attach(in.glue->reader());
+  }
+  for (auto* r : {parameter_set_, heartbeat_in_, timing_in_, links_in_}) attach(r);
+  in_thread_ = std::thread([this] { run_inbound(); });
+  out_thread_ = std::thread([this] { run_outbound(); });
 }
 
 void Bridge::stop() {
   stop_ = true;
-  if (thread_.joinable()) thread_.join();
+  if (stop_condition_) stop_condition_->set_trigger_value(true);
+  doorbell_.ring();
+  if (in_thread_.joinable()) in_thread_.join();
+  if (out_thread_.joinable()) out_thread_.join();
 }
 
-void Bridge::run() {
-  pthread_setname_np(pthread_self(), "dds-bridge");
+void Bridge::run_inbound() {
+  pthread_setname_np(pthread_self(), "dds-in");
+  fdds::ConditionSeq triggered;
   while (!stop_.load(std::memory_order_relaxed)) {
-    pump_once();
-    sleep_ns(options_.poll_ns);
+    // The timeout only bounds how long a missed wake-up could go unnoticed; data wakes it at once.
+    if (waitset_->wait(triggered, eprosima::fastrtps::Duration_t(1, 0)) != ReturnCode_t::RETCODE_OK) continue;
+    for (fdds::Condition* c : triggered) take_inbound(c);
   }
-  pump_once();
+  take_inbound(nullptr);
+}
+
+// Takes what `which` reader (or, with nullptr, every reader) has, and hands it on.
+void Bridge::take_inbound(fdds::Condition* which) {
+  auto is = [which](fdds::DataReader* r) { return r && (!which || which == &r->get_statuscondition()); };
+  const int64_t now = options_.now_ns();
+  const int64_t wall = wall_ns();
+  for (auto& in : in_)
+    if (is(in.glue->reader())) in.glue->pump(now, wall);
+  if (is(parameter_set_)) route_parameter_sets();
+  if (is(heartbeat_in_) || is(timing_in_) || is(links_in_)) watch_health();
+}
+
+void Bridge::run_outbound() {
+  pthread_setname_np(pthread_self(), "dds-out");
+  int64_t next_service = monotonic_ns();
+  while (!stop_.load(std::memory_order_relaxed)) {
+    doorbell_.wait(std::max<int64_t>(0, next_service - monotonic_ns()));
+    pump_outbound();
+    const int64_t mono = monotonic_ns();
+    if (mono >= next_service) {
+      service(mono);
+      next_service = mono + options_.service_ns;
+    }
+  }
+  // A last pass, so nothing written before stop is left behind.
+  pump_outbound();
+  service(monotonic_ns());
   publish_health(monotonic_ns());
 }
 
-void Bridge::pump_once() {
-  const int64_t now = options_.now_ns();
-  for (auto& in : in_) in.glue->pump(now);
-  route_parameter_commands();
-  for (auto& out : out_) out.glue->pump();
+void Bridge::pump_outbound() {
+  for (auto& out : out_) out.glue->pump(stamp_to_wall_ns_);
+}
+
+void Bridge::service(int64_t mono) {
+  send_parameter_acks();
   publish_events();
-  const int64_t mono = monotonic_ns();
-  watch_health();
   if (mono >= next_health_ns_) {
     publish_health(mono);
     publish_links();
@@ -237,7 +288,7 @@ void Bridge::publish_health(int64_t mono_ns) {
   }
 }
 
-void Bridge::route_parameter_commands() {
+void Bridge::route_parameter_sets() {
   msg::ParameterSet set;
   fdds::SampleInfo info;
   while (parameter_set_->take_next_sample(&set, &info) == ReturnCode_t::RETCODE_OK) {
@@ -256,6 +307,9 @@ void Bridge::route_parameter_commands() {
       parameter_ack_->write(&ack);
     }
   }
+}
+
+void Bridge::send_parameter_acks() {
   msg::ParameterAck ack;
   for (const auto& task : assembly_.tasks())
     while (task->parameter_outbox().pop(ack)) {
@@ -304,6 +358,10 @@ std::vector<TopicStats> Bridge::stats() const {
     s.lost = i.glue->lost();
     s.duplicates = i.glue->duplicates();
     s.restarts = i.glue->writer_restarts();
+    s.age_p50_ns = i.glue->age_ns().quantile(0.5);
+    s.age_p99_ns = i.glue->age_ns().quantile(0.99);
+    s.age_max_ns = i.glue->age_ns().max();
+    s.age_max_at_ns = i.glue->oldest_arrival_ns();
     out.push_back(s);
   }
   return out;

@@ -1,6 +1,11 @@
 #pragma once
-// The DDS bridge of one process: a non-real-time thread that moves samples between DDS topics
-// and the lock-free port buffers, so no periodic task ever calls into DDS (DESIGN.md).
+// The DDS bridge of one process: two non-real-time threads that move samples between DDS topics
+// and the lock-free port buffers, so no periodic task ever calls into DDS. Neither polls:
+//  - "dds-in" sleeps in a DDS WaitSet on every reader and hands each sample to its port the
+//    moment it arrives;
+//  - "dds-out" sleeps on a doorbell that a port rings when it hands a sample over (at most once
+//    per wake-up: runtime/doorbell.hpp) and writes it at once; every 10 ms it also sends events
+//    and parameter acknowledgements, and once a second the health topics.
 //  - each connection to another process: a topic named after its output port ("plant.gyro");
 //  - each <telemetry> tap: "tlm/<component>.<port>", decimated to its rate;
 //  - each command queue (QueuedInput): "cmd/<component>.<port>", for the ground;
@@ -19,16 +24,23 @@
 #include <vector>
 
 #include "runtime/assembly.hpp"
+#include "runtime/doorbell.hpp"
 #include "runtime/dds/glue.hpp"
 #include "runtime/dds/participant.hpp"
 #include "runtime/events.hpp"
+
+namespace eprosima::fastdds::dds {
+class Condition;
+class GuardCondition;
+class WaitSet;
+}  // namespace eprosima::fastdds::dds
 
 namespace gondola::dds {
 
 struct BridgeOptions {
   int domain = 0;
   std::string process;                  // this process's name (heartbeats, timing)
-  int64_t poll_ns = 500'000;            // how often the bridge looks at taps and readers
+  int64_t service_ns = 10'000'000;      // how often events and parameter acks are looked for
   std::function<int64_t()> now_ns;      // the executor's time base, for arrival stamps
   std::function<bool()> realtime;       // whether the executor got real-time scheduling
   // Every event record of every component goes here (after being published).
@@ -55,6 +67,9 @@ struct HealthView {
 struct TopicStats {
   std::string topic, type, direction;  // direction: "out" or "in"
   bool reliable = false;
+  // in: wall-clock time from the writer's port to this process's port, since the start (ns)
+  int64_t age_p50_ns = 0, age_p99_ns = 0, age_max_ns = 0;
+  int64_t age_max_at_ns = 0;  // when the oldest arrived, on the executor's time base
   uint64_t samples = 0;     // written (out) or received (in)
   uint64_t lost = 0;        // in: gaps in the writer's sequence numbers
   uint64_t dropped = 0;     // out: refused by a full tap queue (the bridge fell behind)
@@ -87,10 +102,14 @@ class Bridge {
   };
   void add_outbound(OutputBase& port, const std::string& topic, int64_t min_interval_ns);
   void add_inbound(InputBase& port, const std::string& topic, bool external);
-  void run();
-  void pump_once();
+  void run_inbound();
+  void run_outbound();
+  void take_inbound(fdds::Condition* which);
+  void pump_outbound();
+  void service(int64_t mono_ns);
   void publish_health(int64_t now_ns);
-  void route_parameter_commands();
+  void route_parameter_sets();
+  void send_parameter_acks();
   void publish_events();
   void publish_links();
   void watch_health();
@@ -120,11 +139,16 @@ class Bridge {
   HealthView health_;
   uint64_t links_seq_ = 0;
   std::atomic<uint64_t> parameter_commands_{0};
-  uint64_t heartbeat_seq_ = 0, timing_seq_ = 0, event_seq_ = 0, ack_seq_ = 0;
+  uint64_t heartbeat_seq_ = 0, timing_seq_ = 0, event_seq_ = 0;
+  std::atomic<uint64_t> ack_seq_{0};  // both threads acknowledge
+  int64_t stamp_to_wall_ns_ = 0;      // executor time base -> wall clock, fixed at start
   int64_t next_health_ns_ = 0;
   int64_t started_ns_ = 0;
   std::atomic<bool> stop_{false};
-  std::thread thread_;
+  Doorbell doorbell_;
+  std::unique_ptr<fdds::WaitSet> waitset_;
+  std::unique_ptr<fdds::GuardCondition> stop_condition_;
+  std::thread in_thread_, out_thread_;
 };
 
 }  // namespace gondola::dds

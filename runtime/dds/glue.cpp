@@ -1,5 +1,6 @@
 #include "runtime/dds/glue.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -24,19 +25,21 @@ namespace {
 template <class T>
 class PortOutbound final : public Outbound {
  public:
-  PortOutbound(Output<T>& port, fdds::DataWriter* writer, const std::string& topic, int64_t min_interval_ns)
-      : Outbound(topic), tap_(port.add_tap(1024)), writer_(writer), min_interval_ns_(min_interval_ns) {}
+  PortOutbound(Output<T>& port, fdds::DataWriter* writer, const std::string& topic, int64_t min_interval_ns,
+               Doorbell* bell)
+      : Outbound(topic), tap_(port.add_tap(1024, min_interval_ns, bell)), writer_(writer),
+        renumber_(min_interval_ns > 0) {}
 
-  std::size_t pump() override {
+  std::size_t pump(int64_t stamp_to_wall_ns) override {
     std::size_t n = 0;
     while (tap_.pop(sample_)) {
-      const int64_t stamp = sample_.msg.header().stamp_ns();
-      if (min_interval_ns_ > 0 && last_stamp_ != kNever && stamp - last_stamp_ < min_interval_ns_) continue;
-      last_stamp_ = stamp;
       // A decimated tap is a stream of its own, numbered 1, 2, 3...: a receiver's gap count
       // (`gondola topic hz`) then means loss, not decimation. stamp_ns still dates the sample.
-      if (min_interval_ns_ > 0) sample_.msg.header().seq(++tap_seq_);
-      writer_->write(&sample_.msg);
+      if (renumber_) sample_.msg.header().seq(++tap_seq_);
+      const int64_t written_ns = sample_.msg.header().stamp_ns() + stamp_to_wall_ns;
+      const eprosima::fastrtps::Time_t written(static_cast<int32_t>(written_ns / 1'000'000'000),
+                                               static_cast<uint32_t>(written_ns % 1'000'000'000));
+      writer_->write_w_timestamp(&sample_.msg, fdds::HANDLE_NIL, written);
       ++n;
     }
     sent_.fetch_add(n, std::memory_order_relaxed);
@@ -47,8 +50,7 @@ class PortOutbound final : public Outbound {
  private:
   SpscQueue<Stamped<T>>& tap_;
   fdds::DataWriter* writer_;
-  int64_t min_interval_ns_;
-  int64_t last_stamp_ = kNever;
+  bool renumber_;
   uint64_t tap_seq_ = 0;
   Stamped<T> sample_;
 };
@@ -56,32 +58,36 @@ class PortOutbound final : public Outbound {
 template <class T>
 class PortInbound final : public Inbound {
  public:
-  PortInbound(TripleBuffer<Stamped<T>>* channel, SpscQueue<Stamped<T>>* queue, fdds::DataReader* reader,
-              const std::string& topic)
-      : Inbound(topic), channel_(channel), queue_(queue), reader_(reader) {}
+  PortInbound(fdds::DataReader* reader, const std::string& topic) : Inbound(topic, reader) {}
 
-  std::size_t pump(int64_t now_ns) override {
+  void feed(InputBase& port, bool external) override {
+    if (auto* sampled = dynamic_cast<Input<T>*>(&port)) {
+      channels_.push_back(&sampled->channel());
+    } else {
+      auto& queued = dynamic_cast<QueuedInput<T>&>(port);
+      queues_.push_back(external ? &queued.external_queue() : &queued.queue());
+    }
+  }
+
+  std::size_t pump(int64_t now_ns, int64_t wall_ns) override {
     std::size_t n = 0;
     fdds::SampleInfo info;
     while (reader_->take_next_sample(&sample_.msg, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       ++n;
       count_sequence(info.publication_handle.value, sizeof(info.publication_handle.value), sample_.msg.header().seq());
+      record_age(info.source_timestamp.to_ns(), wall_ns, now_ns);
       sample_.arrival_ns = now_ns;
-      if (channel_) {
-        channel_->write(sample_);
-      } else {
-        queue_->push(sample_);
-      }
+      for (auto* channel : channels_) channel->write(sample_);
+      for (auto* queue : queues_) queue->push(sample_);
     }
     received_.fetch_add(n, std::memory_order_relaxed);
     return n;
   }
 
  private:
-  TripleBuffer<Stamped<T>>* channel_;
-  SpscQueue<Stamped<T>>* queue_;
-  fdds::DataReader* reader_;
+  std::vector<TripleBuffer<Stamped<T>>*> channels_;
+  std::vector<SpscQueue<Stamped<T>>*> queues_;
   Stamped<T> sample_;
 };
 
@@ -106,16 +112,13 @@ TypeGlue make_glue() {
     ts->auto_fill_type_object(true);
     return ts;
   };
-  g.outbound = [](OutputBase& port, fdds::DataWriter* w, const std::string& topic, int64_t min_interval_ns) {
+  g.outbound = [](OutputBase& port, fdds::DataWriter* w, const std::string& topic, int64_t min_interval_ns,
+                  Doorbell* bell) {
     return std::unique_ptr<Outbound>(
-        new PortOutbound<T>(static_cast<Output<T>&>(port), w, topic, min_interval_ns));
+        new PortOutbound<T>(static_cast<Output<T>&>(port), w, topic, min_interval_ns, bell));
   };
-  g.inbound = [](InputBase& port, fdds::DataReader* r, const std::string& topic, bool external) {
-    if (auto* sampled = dynamic_cast<Input<T>*>(&port))
-      return std::unique_ptr<Inbound>(new PortInbound<T>(&sampled->channel(), nullptr, r, topic));
-    auto& queued = dynamic_cast<QueuedInput<T>&>(port);
-    return std::unique_ptr<Inbound>(
-        new PortInbound<T>(nullptr, external ? &queued.external_queue() : &queued.queue(), r, topic));
+  g.inbound = [](fdds::DataReader* r, const std::string& topic) {
+    return std::unique_ptr<Inbound>(new PortInbound<T>(r, topic));
   };
   return g;
 }

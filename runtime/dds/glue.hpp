@@ -1,10 +1,14 @@
 #pragma once
 // The typed glue between ports and DDS, one instance per IDL message type (generated list in
-// <gondola/msg/all_messages.hpp>). The bridge thread pumps it; periodic tasks never see DDS.
-//  - Outbound: drains an Output's tap queue and writes each sample (optionally decimated).
+// <gondola/msg/all_messages.hpp>). The bridge's threads pump it; periodic tasks never see DDS.
+//  - Outbound: drains an Output's tap queue (decimated at the port for telemetry, ringing the
+//    bridge's doorbell) and writes each sample with the wall-clock time the port wrote it as its
+//    DDS source timestamp, so the reader can tell how old it is on arrival.
 //  - Inbound: takes every sample from a reader, counts sequence gaps (loss is a number, not a
-//    guess), stamps the arrival on the executor's time base and hands it to the Input's lock-free
-//    channel (latest value) or the QueuedInput's queue (commands).
+//    guess), records the sample's age (arrival minus source timestamp), stamps the arrival on the
+//    executor's time base and hands it to the Input's lock-free channel (latest value) or the
+//    QueuedInput's queue (commands).
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -15,6 +19,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "runtime/dds/sequence_tracker.hpp"
+#include "runtime/histogram.hpp"
 #include "runtime/port.hpp"
 
 namespace eprosima::fastdds::dds {
@@ -30,7 +35,9 @@ class Outbound {
  public:
   explicit Outbound(std::string topic) : topic_(std::move(topic)) {}
   virtual ~Outbound() = default;
-  virtual std::size_t pump() = 0;           // writes what the port produced since the last pump
+  // Writes what the port produced since the last pump; a sample stamped s (executor time) went
+  // out of the port at wall-clock time s + stamp_to_wall_ns.
+  virtual std::size_t pump(int64_t stamp_to_wall_ns) = 0;
   virtual uint64_t dropped() const = 0;     // samples the tap refused (the bridge fell behind)
   const std::string& topic() const { return topic_; }
   uint64_t sent() const { return sent_.load(std::memory_order_relaxed); }
@@ -42,10 +49,23 @@ class Outbound {
 
 class Inbound {
  public:
-  explicit Inbound(std::string topic) : topic_(std::move(topic)) {}
+  Inbound(std::string topic, fdds::DataReader* reader) : topic_(std::move(topic)), reader_(reader) {}
   virtual ~Inbound() = default;
-  virtual std::size_t pump(int64_t now_ns) = 0;
+  // Takes what arrived: `now_ns` on the executor's time base (the arrival stamp), `wall_ns` the
+  // wall clock (for the age against the writer's source timestamp).
+  virtual std::size_t pump(int64_t now_ns, int64_t wall_ns) = 0;
+  // Adds a port this topic feeds (several inputs of this process may read one topic); `external`:
+  // a QueuedInput's ground-command queue instead of its connected-writer queue. Before start.
+  virtual void feed(InputBase& port, bool external) = 0;
   const std::string& topic() const { return topic_; }
+  // Wall-clock time from the writer's port to this side's port (same-host clocks are one; across
+  // hosts it needs their clocks synchronised). Written by the pumping thread only.
+  const Histogram& age_ns() const { return age_ns_; }
+  // When the oldest sample arrived (executor time base): a start-up transient, or a stall mid-run.
+  int64_t oldest_arrival_ns() const { return oldest_arrival_ns_.load(std::memory_order_relaxed); }
+  // Ages count samples written from then on (wall clock), not the backlog found at start. Before start.
+  void count_ages_from(int64_t wall_ns) { ages_from_wall_ns_ = wall_ns; }
+  fdds::DataReader* reader() const { return reader_; }
   uint64_t received() const { return received_.load(std::memory_order_relaxed); }
   uint64_t lost() const { return lost_.load(std::memory_order_relaxed); }        // gaps in the writers' seq
   uint64_t duplicates() const { return duplicates_.load(std::memory_order_relaxed); }  // seq not increasing
@@ -55,7 +75,17 @@ class Inbound {
   void count_sequence(const void* writer_handle, std::size_t handle_size, uint64_t seq);
 
   std::string topic_;
+  fdds::DataReader* reader_ = nullptr;
   std::atomic<uint64_t> received_{0}, lost_{0}, duplicates_{0}, restarts_{0};
+  Histogram age_ns_;
+  std::atomic<int64_t> oldest_arrival_ns_{0};
+  int64_t ages_from_wall_ns_ = 0;
+  void record_age(int64_t source_wall_ns, int64_t wall_ns, int64_t arrival_ns) {
+    if (source_wall_ns < ages_from_wall_ns_) return;  // waited in the reader before this process ran
+    const int64_t age_ns = std::max<int64_t>(0, wall_ns - source_wall_ns);
+    if (age_ns > age_ns_.max()) oldest_arrival_ns_.store(arrival_ns, std::memory_order_relaxed);
+    age_ns_.record(age_ns);
+  }
 
  private:
   SequenceTracker sequence_;
@@ -66,13 +96,13 @@ struct TypeGlue {
   bool reliable;           // commands, acknowledgements and events are reliable; sampled state best effort
   std::function<fdds::TypeSupport()> type_support;
   // `min_interval_ns` > 0 decimates (telemetry taps): at most one sample per interval of stamp time,
-  // renumbered 1, 2, 3... in header.seq so that gaps on the tap mean loss.
+  // renumbered 1, 2, 3... in header.seq so that gaps on the tap mean loss. `bell` is rung by the
+  // port (in its task's thread) when it hands a sample over.
   std::function<std::unique_ptr<Outbound>(OutputBase&, fdds::DataWriter*, const std::string& topic,
-                                          int64_t min_interval_ns)>
+                                          int64_t min_interval_ns, Doorbell* bell)>
       outbound;
-  // `external`: feed a QueuedInput's ground-command queue instead of its connected-writer queue.
-  std::function<std::unique_ptr<Inbound>(InputBase&, fdds::DataReader*, const std::string& topic, bool external)>
-      inbound;
+  // A reader's glue, feeding no port yet (Inbound::feed adds them).
+  std::function<std::unique_ptr<Inbound>(fdds::DataReader*, const std::string& topic)> inbound;
 };
 
 const TypeGlue* find_glue(const std::string& type_name);
