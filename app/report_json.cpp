@@ -27,8 +27,50 @@ nlohmann::json task_json(const Task& task, bool with_timing) {
     j["cpu"] = task.options().cpu;
     j["lateness_us"] = histogram_us(s.lateness_ns);
     j["exec_us"] = histogram_us(s.exec_ns);
+    const uint64_t releases = s.ticks.load() + s.slips.load();
+    j["slip_pct"] = releases ? 100.0 * static_cast<double>(s.slips.load()) / static_cast<double>(releases) : 0.0;
+    j["longest_slip_releases"] = s.longest_slip.load();
+    if (const auto c = s.thread_counters())
+      j["thread"] = {{"page_faults", c->minor_faults + c->major_faults},
+                     {"involuntary_switches", c->involuntary_switches},
+                     {"voluntary_switches", c->voluntary_switches}};
   }
   return j;
+}
+
+nlohmann::json machine_json(const std::map<std::string, CpuShare>& shares) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, c] : shares)
+    j[name] = {{"steal_pct", c.steal_pct}, {"irq_pct", c.irq_pct}, {"softirq_pct", c.softirq_pct}};
+  return j;
+}
+
+std::string timing_note(const nlohmann::json& tasks, const nlohmann::json& machine) {
+  std::string note;
+  char line[400];
+  for (const auto& [name, t] : tasks.items()) {
+    if (!t.contains("slip_pct") || t["slips"].get<uint64_t>() == 0) continue;
+    const double period_ms = 1e3 / t["rate_hz"].get<double>();
+    int n = std::snprintf(line, sizeof line, "%s: %.2f %% of releases skipped (%llu; at most %llu in a row, %.1f ms)",
+                          name.c_str(), t["slip_pct"].get<double>(), t["slips"].get<unsigned long long>(),
+                          t["longest_slip_releases"].get<unsigned long long>(),
+                          t["longest_slip_releases"].get<double>() * period_ms);
+    if (t.contains("thread"))
+      n += std::snprintf(line + n, sizeof line - n, "; its thread: %llu page faults, %llu preemptions",
+                         t["thread"]["page_faults"].get<unsigned long long>(),
+                         t["thread"]["involuntary_switches"].get<unsigned long long>());
+    const std::string cpu = "cpu" + std::to_string(t.value("cpu", -1));
+    if (machine.contains(cpu)) {
+      const auto& c = machine[cpu];
+      n += std::snprintf(line + n, sizeof line - n, "; %s: steal %.2f %%, irq %.2f %%, softirq %.2f %%", cpu.c_str(),
+                         c["steal_pct"].get<double>(), c["irq_pct"].get<double>(), c["softirq_pct"].get<double>());
+    }
+    if (machine.contains("cpu"))
+      std::snprintf(line + n, sizeof line - n, "; whole machine: steal %.2f %%", machine["cpu"]["steal_pct"].get<double>());
+    if (!note.empty()) note += '\n';
+    note += line;
+  }
+  return note;
 }
 
 namespace {

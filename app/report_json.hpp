@@ -4,6 +4,7 @@
 
 #include "runtime/assembly.hpp"
 #include "runtime/histogram.hpp"
+#include "runtime/machine_time.hpp"
 #include "runtime/task.hpp"
 
 namespace gondola::app {
@@ -11,6 +12,12 @@ namespace gondola::app {
 nlohmann::json histogram_us(const Histogram& h);  // {p50, p90, p99, p999, max, mean} in µs
 nlohmann::json task_json(const Task& task, bool with_timing);
 nlohmann::json component_metrics(const Component& component);
+// Each CPU's steal, irq, softirq and busy time over a run, in %, keyed "cpu" (all) and "cpuN".
+nlohmann::json machine_json(const std::map<std::string, CpuShare>& shares);
+// Why a real-time run was degraded, one sentence per task that slipped (empty if none did):
+// its slips and longest run of them, its thread's page faults and preemptions, and what the
+// machine took from its CPU (steal, interrupts). `tasks` and `machine` as written above.
+std::string timing_note(const nlohmann::json& tasks, const nlohmann::json& machine);
 
 nlohmann::json event_json(const Component& component, const EventRecord& record);
 // "[  12.345 s] warning az: gyro stale (x3)" on stderr.

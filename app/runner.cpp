@@ -111,6 +111,7 @@ void run_realtime(Assembly& assembly, double duration_s, const RunOptions& optio
   }
   RealtimeExecutor executor;
   for (const auto& t : assembly.tasks()) executor.add(*t);
+  const auto cpu_before = read_cpu_times();
 
   // Components that show a console line (a monitor process): printed once a second, with the
   // health of every process as the bridge hears it.
@@ -162,6 +163,7 @@ void run_realtime(Assembly& assembly, double duration_s, const RunOptions& optio
     }
   }
   executor.stop();
+  report["machine"] = machine_json(cpu_shares(cpu_before, read_cpu_times()));
   if (bridge) {
     bridge->stop();
     nlohmann::json topics = nlohmann::json::array();
@@ -261,6 +263,7 @@ nlohmann::json run_deployment(const RunOptions& options, const Registry& registr
   report["wall_time_s"] = wall_s;
   report["realtime_factor"] = wall_s > 0 ? report["sim_time_s"].get<double>() / wall_s : 0.0;
   report["tasks"] = tasks;
+  if (options.realtime) report["timing_note"] = timing_note(tasks, report["machine"]);
   nlohmann::json components = nlohmann::json::object();
   for (auto* c : assembly.components()) components[c->name()] = component_metrics(*c);
   report["components"] = components;

@@ -12,6 +12,7 @@ add_library(gondola_runtime STATIC
   rt_executor.cpp
   cpu_placement.cpp
   doorbell.cpp
+  machine_time.cpp
   sim_executor.cpp
   task.cpp
   type_name.cpp

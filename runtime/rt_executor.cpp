@@ -41,6 +41,15 @@ void sleep_until(int64_t t_abs_ns) {
   }
 }
 
+// Touches the top of this thread's stack once, so a deep call in some later step (a SUNDIALS
+// solve, an event's formatting) finds its pages already there instead of faulting them in.
+[[gnu::noinline]] void prefault_stack() {
+  constexpr std::size_t kBytes = 256 * 1024;
+  volatile unsigned char pages[kBytes];
+  (void)pages;
+  for (std::size_t i = 0; i < kBytes; i += 4096) pages[i] = 0;
+}
+
 // Returns true when the thread got everything the task asked for.
 bool apply_thread_policy(const Task& task, bool use_realtime) {
   prctl(PR_SET_TIMERSLACK, 1UL, 0, 0, 0);
@@ -122,6 +131,8 @@ void RealtimeExecutor::run_task(Task& task) {
   const int64_t period = rate.period_ns();
   uint64_t k = 0;
   int64_t previous_release = 0;
+  if (stats.realtime) prefault_stack();
+  stats.mark_thread_start();
   while (!stop_.load(std::memory_order_relaxed)) {
     const int64_t release = rate.release_ns(k);
     const int64_t release_abs = epoch_ns_ + release;
@@ -139,7 +150,10 @@ void RealtimeExecutor::run_task(Task& task) {
     uint64_t run_k = k;
     const uint64_t newest = rate.last_release_at_or_before(wake);
     if (newest > k) {
-      stats.slips.store(stats.slips.load(std::memory_order_relaxed) + (newest - k), std::memory_order_relaxed);
+      const uint64_t skipped = newest - k;
+      stats.slips.store(stats.slips.load(std::memory_order_relaxed) + skipped, std::memory_order_relaxed);
+      if (skipped > stats.longest_slip.load(std::memory_order_relaxed))
+        stats.longest_slip.store(skipped, std::memory_order_relaxed);
       run_k = newest;
     }
     Tick tick;
@@ -156,6 +170,7 @@ void RealtimeExecutor::run_task(Task& task) {
     // An overrun shows at the next wake-up: sleep_until returns at once and the check above skips.
     k = run_k + 1;
   }
+  stats.mark_thread_end();
 }
 
 }  // namespace gondola

@@ -1,11 +1,32 @@
 #include "runtime/task.hpp"
 
+#include <unistd.h>
+
 #include "runtime/fixed_text.hpp"
 
 namespace gondola {
 
 Task::Task(std::string name, Rate rate, TaskOptions options)
     : name_(std::move(name)), rate_(rate), options_(options) {}
+
+void TaskStats::mark_thread_start() {
+  at_start_ = own_thread_counters();
+  tid_.store(static_cast<int>(gettid()), std::memory_order_release);
+}
+
+void TaskStats::mark_thread_end() {
+  at_end_ = own_thread_counters();
+  ended_.store(true, std::memory_order_release);
+}
+
+std::optional<ThreadCounters> TaskStats::thread_counters() const {
+  const int tid = tid_.load(std::memory_order_acquire);
+  if (tid == 0) return std::nullopt;
+  if (ended_.load(std::memory_order_acquire)) return at_end_ - at_start_;
+  const auto now = gondola::thread_counters(tid);
+  if (!now) return std::nullopt;
+  return *now - at_start_;
+}
 
 bool Task::owns(std::string_view component_name) const {
   for (auto* c : components_)

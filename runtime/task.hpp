@@ -10,6 +10,7 @@
 
 #include "runtime/component.hpp"
 #include "runtime/histogram.hpp"
+#include "runtime/machine_time.hpp"
 #include "runtime/rate.hpp"
 #include "runtime/spsc_queue.hpp"
 
@@ -26,7 +27,18 @@ struct TaskStats {
   Histogram exec_ns;       // time spent stepping the components
   std::atomic<uint64_t> ticks{0};
   std::atomic<uint64_t> slips{0};  // releases skipped because the task was still busy or woke too late
+  std::atomic<uint64_t> longest_slip{0};  // most releases skipped at one wake-up
   std::atomic<bool> realtime{false};
+
+  // Real time: the task's thread and its page faults and context switches since its loop began.
+  void mark_thread_start();  // on the task's thread, before its first release
+  void mark_thread_end();    // on the task's thread, after its last step
+  std::optional<ThreadCounters> thread_counters() const;  // any thread; none on simulated time
+
+ private:
+  std::atomic<int> tid_{0};
+  std::atomic<bool> ended_{false};
+  ThreadCounters at_start_, at_end_;
 };
 
 class Task {

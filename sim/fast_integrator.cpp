@@ -67,6 +67,15 @@ class FastIntegrator final : public PlantIntegrator {
     return Advance::reached;
   }
 
+  void prepare(const StateVector& y) override {
+    restart(0.0, y);
+    StateVector scratch = y;
+    double t = 0.0;
+    advance(1e-6, t, scratch);
+    steps_ = 0;
+    callbacks_.rhs_evaluations = callbacks_.root_evaluations = 0;
+  }
+
   IntegratorStats stats() const override {
     return IntegratorStats{steps_, callbacks_.rhs_evaluations, callbacks_.root_evaluations};
   }

@@ -58,6 +58,7 @@ void GondolaPlant::on_start() {
   y_[kTwist] = s_.pivot_twist_initial_deg * kRadPerDeg;
   y_[kPortLength] = y_[kStarboardLength] = geometry.length_mm(s_.el_initial_deg) / 1000.0;
   model_.clamp_lengths(y_.data());
+  integrator_->prepare(y_);
   begun_ = false;
   needs_restart_ = true;
   t_s_ = 0.0;

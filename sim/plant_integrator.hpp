@@ -27,6 +27,9 @@ class PlantIntegrator {
   // Integrates towards t_end; stops early on a root (then t < t_end). y and t are updated.
   virtual Advance advance(double t_end_s, double& t_s, StateVector& y) = 0;
   virtual IntegratorStats stats() const = 0;
+  // Does whatever allocates on a solver's first use (ARKODE's work vectors at its first evolve)
+  // from state y, then forgets it: counters back to zero, a restart() due. Called before start.
+  virtual void prepare(const StateVector& y) = 0;
   // The solver's last error text ("" if none), kept in a fixed buffer.
   virtual const char* last_error() const = 0;
 };

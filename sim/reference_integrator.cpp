@@ -92,6 +92,8 @@ class ReferenceIntegrator final : public PlantIntegrator {
     return Advance::reached;
   }
 
+  void prepare(const StateVector&) override {}  // the reference runs on simulated time only
+
   IntegratorStats stats() const override {
     return IntegratorStats{steps_, callbacks_.rhs_evaluations, callbacks_.root_evaluations};
   }

@@ -47,6 +47,11 @@ void fill_timing(msg::TaskTiming& t, const Task& task) {
   t.exec_p99_us(us(s.exec_ns.quantile(0.99)));
   t.exec_p999_us(us(s.exec_ns.quantile(0.999)));
   t.exec_max_us(us(s.exec_ns.max()));
+  t.longest_slip(s.longest_slip.load());
+  if (const auto c = s.thread_counters()) {
+    t.page_faults(c->minor_faults + c->major_faults);
+    t.involuntary_switches(c->involuntary_switches);
+  }
 }
 
 }  // namespace
