@@ -1,4 +1,5 @@
 add_library(gondola_app STATIC
+  bench_steal.cpp
   bench_timing.cpp
   cli.cpp
   closed_loop_report.cpp

@@ -1,5 +1,6 @@
 #include "components/modes/observing_modes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -214,7 +215,11 @@ ObservingModes::Measured ObservingModes::measure(const Tick& tick) const {
   const msg::PointingSolution& p = pointing.value();
   if (!p.valid() || !std::isfinite(p.az_deg()) || !std::isfinite(p.el_deg()) || !std::isfinite(p.az_rate_dps()))
     return m;
-  const double delay_s = settings_.latency_frames * static_cast<double>(tick.period_ns) * 1e-9;
+  // latency_frames covers the pipeline's usual delay, a sample at most a frame old included; a
+  // sample that arrived late (a stalled link, a bunch) is projected by its lateness as well, so
+  // the law sees where the gondola is now, not where it was.
+  const double late_s = static_cast<double>(std::max<int64_t>(0, pointing.age_ns() - tick.period_ns)) * 1e-9;
+  const double delay_s = settings_.latency_frames * static_cast<double>(tick.period_ns) * 1e-9 + late_s;
   m.valid = true;
   m.az_deg = wrap_360(p.az_deg() + p.az_rate_dps() * delay_s);
   m.el_deg = p.el_deg();

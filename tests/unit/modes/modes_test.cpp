@@ -547,10 +547,12 @@ TEST(ObservingModes, StalePointingDropsTheRateToZeroAndTheScanResumesWhenItRetur
   rig.step(0.0, 40.0, 6.0);
   ASSERT_TRUE(rig.last_ack().accepted());
   EXPECT_DOUBLE_EQ(rig.az->rate_dps(), 6.0);
-  // 100 ms (12 frames) without a solution is still good; the 13th frame is not.
+  // 100 ms (12 frames) without a solution is still good: the last one, projected by how late it
+  // is, puts the gondola further along the ellipse; the 13th frame is not.
   for (int i = 0; i < 12; ++i) {
     rig.step_silent();
-    EXPECT_DOUBLE_EQ(rig.az->rate_dps(), 6.0) << i;
+    const double x_deg = 6.0 * i / 120.0;  // 6 deg/s for the i frames it is late (the first: on time)
+    EXPECT_NEAR(rig.az->rate_dps(), 6.0 * std::sqrt(1.0 - x_deg * x_deg / (45.0 * 45.0)), 1e-9) << i;
   }
   rig.step_silent();
   EXPECT_DOUBLE_EQ(rig.az->rate_dps(), 0.0);
