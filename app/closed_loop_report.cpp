@@ -271,6 +271,8 @@ void add_closed_loop_report(const Assembly& assembly, nlohmann::json& report, co
   report["az"] = {{"rate_err_rms_dps", metric("rate_err_rms_dps")},
                   {"rate_err_rms_true_dps", metric("rate_err_rms_true_dps")},
                   {"gyro_noise_rms_dps", metric("gyro_noise_rms_dps")},
+                  {"rate_err_rms_between_turns_dps", metric("rate_err_rms_between_turns_dps")},
+                  {"scoring_from_s", metric("scoring_from_s")},
                   {"scored_frames", metric("scored_frames")},
                   {"interrupted_frames", metric("interrupted_frames")},
                   {"irregular_frames", metric("irregular_frames")},

@@ -74,10 +74,34 @@ void collect_parameter_acks(Assembly& assembly, TimedParameters& tp, bool quiet)
     }
 }
 
+// A scenario's busy host (<stall>) and late links (<delay>), on simulated time.
+void apply_faults(Assembly& assembly, SimulatedExecutor& executor, const closed_loop::Scenario* sc) {
+  if (!sc) return;
+  for (const auto& st : sc->stalls)
+    for (const auto& t : assembly.tasks())
+      if (t->name() == st.task) {
+        StallPlan plan;
+        plan.every_ns = std::llround(st.every_ms * 1e6);
+        plan.for_ns = std::llround(st.for_ms * 1e6);
+        plan.random = !st.regular;
+        plan.seed = st.seed;
+        plan.from_ns = std::llround(st.from_s * 1e9);
+        plan.until_ns = std::llround(st.until_s * 1e9);
+        executor.stall(*t, plan);
+      }
+  for (const auto& d : sc->delays) {
+    Component* c = assembly.component(d.to.component);
+    auto* in = c ? dynamic_cast<InputBase*>(c->find_port(d.to.port)) : nullptr;
+    if (in && !in->delay(std::llround(d.latency_ms * 1e6), std::llround(d.jitter_ms * 1e6), d.seed))
+      throw DeploymentError(d.where, d.to.str() + " cannot be delayed (a command queue, or not read in place)");
+  }
+}
+
 void run_simulated(Assembly& assembly, double duration_s, const RunOptions& options, nlohmann::json& events,
-                   TimedParameters& timed) {
+                   TimedParameters& timed, const closed_loop::Scenario* scenario) {
   SimulatedExecutor executor;
   for (const auto& t : assembly.tasks()) executor.add(*t);
+  apply_faults(assembly, executor, scenario);
   const int64_t end_ns = static_cast<int64_t>(duration_s * 1e9);
   const int64_t chunk_ns = 1'000'000'000;
   const auto t0 = Clock::now();
@@ -223,15 +247,24 @@ nlohmann::json run_deployment(const RunOptions& options, const Registry& registr
   double duration_s = options.duration_s.value_or(10.0);
   TimedParameters timed;
   nlohmann::json scenario_json;
+  std::optional<closed_loop::Scenario> scenario;
   if (!options.scenario.empty()) {
-    const closed_loop::Scenario sc =
-        closed_loop::load_scenario(closed_loop::resolve_scenario(options.scenario, spec.file));
+    scenario = closed_loop::load_scenario(closed_loop::resolve_scenario(options.scenario, spec.file));
+    const closed_loop::Scenario& sc = *scenario;
     closed_loop::check_scenario(sc, spec, registry);
     duration_s = options.duration_s.value_or(sc.duration_s);
     apply_scenario(assembly, sc, duration_s, timed);
     if (options.realtime && !timed.params.empty())
       throw DeploymentError(timed.params.front().where,
                             "timed <param> needs simulated time; in real time send it as a parameter command");
+    if (options.realtime && !sc.stalls.empty())
+      throw DeploymentError(sc.stalls.front().where,
+                            "<stall> models a busy host on simulated time; on real time take a CPU away with "
+                            "`gondola bench steal`");
+    if (options.realtime && !sc.delays.empty())
+      throw DeploymentError(sc.delays.front().where,
+                            "<delay> models a late link on simulated time; on real time the links have their own "
+                            "latency (in the report: dds[].age_us)");
     scenario_json = {{"name", sc.name}, {"file", sc.file}, {"description", sc.description},
                      {"commands", sc.commands.size()}};
   }
@@ -249,7 +282,7 @@ nlohmann::json run_deployment(const RunOptions& options, const Registry& registr
   if (options.realtime) {
     run_realtime(assembly, duration_s, options, events, report);
   } else {
-    run_simulated(assembly, duration_s, options, events, timed);
+    run_simulated(assembly, duration_s, options, events, timed, scenario ? &*scenario : nullptr);
   }
   const double wall_s = seconds_since(t0);
 

@@ -87,6 +87,11 @@ class InputBase : public PortBase {
   void set_stale_after_ns(int64_t ns) { stale_after_ns_ = ns; }
   // Steps at which this connected input was stale (no sample yet, or too old): for run reports.
   uint64_t stale_steps() const { return stale_steps_; }
+  // Simulated time: models a late link (as DDS between processes is): each sample reaches this
+  // input latency_ns plus a pseudo-random 0..jitter_ns after it was written, never before the one
+  // written ahead of it (so late samples bunch). Only on an input read in place from another
+  // task (Link::same_thread); false otherwise. Allocates; before start.
+  virtual bool delay(int64_t latency_ns, int64_t jitter_ns, uint64_t seed) = 0;
 
  protected:
   int64_t stale_after_ns_ = std::numeric_limits<int64_t>::max();
@@ -132,6 +137,8 @@ class Input final : public InputBase {
     if (channel_) {
       // The channel says what is new: a writer in another process restarts its seq from 1.
       updated_ = channel_->read(local_);
+    } else if (!line_.empty()) {
+      updated_ = pass_delayed();
     } else {
       const uint64_t seq = current_->msg.header().seq();
       updated_ = has_value() && seq != last_seq_;
@@ -151,8 +158,18 @@ class Input final : public InputBase {
 
   // Wiring, done before start: read an output of the same thread in place ...
   void bind_direct(const Stamped<T>* source, bool same_task) {
-    current_ = source;
+    current_ = source_ = source;
     same_task_ = same_task;
+  }
+
+  bool delay(int64_t latency_ns, int64_t jitter_ns, uint64_t seed) override {
+    if (!source_ || same_task_ || channel_) return false;
+    latency_ns_ = latency_ns;
+    jitter_ns_ = jitter_ns;
+    seed_ = seed;
+    line_.assign(kDelayCapacity, Delayed{});
+    current_ = &local_;
+    return true;
   }
   // ... or own a channel that one writer in another thread (an Output, or the DDS bridge) fills.
   TripleBuffer<Stamped<T>>& channel() {
@@ -161,8 +178,47 @@ class Input final : public InputBase {
   }
 
  private:
+  // The delay line: samples of the source in the order written, each with when it reaches us.
+  struct Delayed {
+    Stamped<T> sample;
+    int64_t due_ns = 0;
+  };
+  static constexpr std::size_t kDelayCapacity = 256;
+
+  bool pass_delayed() {
+    const uint64_t seq = source_->msg.header().seq();
+    if (source_->arrival_ns != kNever && seq != last_seq_) {
+      last_seq_ = seq;
+      uint64_t h = seed_ ^ (seq * 0x9e3779b97f4a7c15ULL);
+      h = (h ^ (h >> 31)) * 0xbf58476d1ce4e5b9ULL;
+      h ^= h >> 29;
+      const int64_t jitter = jitter_ns_ > 0 ? static_cast<int64_t>(h % static_cast<uint64_t>(jitter_ns_ + 1)) : 0;
+      last_due_ns_ = std::max(last_due_ns_, source_->msg.header().stamp_ns() + latency_ns_ + jitter);
+      if (queued_ == kDelayCapacity) {  // a sample older than the whole line: drop it
+        head_ = (head_ + 1) % kDelayCapacity;
+        --queued_;
+      }
+      line_[(head_ + queued_) % kDelayCapacity] = Delayed{*source_, last_due_ns_};
+      ++queued_;
+    }
+    bool passed = false;
+    while (queued_ > 0 && line_[head_].due_ns <= now_ns()) {
+      local_ = line_[head_].sample;
+      local_.arrival_ns = line_[head_].due_ns;
+      head_ = (head_ + 1) % kDelayCapacity;
+      --queued_;
+      passed = true;
+    }
+    return passed;
+  }
+
   Stamped<T> local_;
   const Stamped<T>* current_ = &local_;
+  const Stamped<T>* source_ = nullptr;
+  std::vector<Delayed> line_;
+  std::size_t head_ = 0, queued_ = 0;
+  int64_t latency_ns_ = 0, jitter_ns_ = 0, last_due_ns_ = kNever;
+  uint64_t seed_ = 0;
   std::unique_ptr<TripleBuffer<Stamped<T>>> channel_;
   uint64_t last_seq_ = 0;
   bool updated_ = false;
@@ -193,6 +249,7 @@ class QueuedInput final : public InputBase {
     return *external_;
   }
   void refresh(int64_t) override {}
+  bool delay(int64_t, int64_t, uint64_t) override { return false; }  // commands are not delayed
 
  private:
   SpscQueue<Stamped<T>> queue_;

@@ -1,12 +1,44 @@
 #include "runtime/sim_executor.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace gondola {
 
 void SimulatedExecutor::add(Task& task) {
   task.stats().realtime = false;
-  slots_.push_back(Slot{&task});
+  Slot slot;
+  slot.task = &task;
+  slots_.push_back(std::move(slot));
+}
+
+void SimulatedExecutor::stall(const Task& task, const StallPlan& plan) {
+  for (auto& s : slots_)
+    if (s.task == &task) s.stalls.push_back(plan);
+}
+
+namespace {
+
+uint64_t mix(uint64_t x) {  // splitmix64: a well-spread hash, the same on every machine
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+int64_t SimulatedExecutor::stall_end(const Slot& slot, int64_t t) {
+  for (const auto& p : slot.stalls) {
+    if (p.every_ns <= 0 || p.for_ns <= 0 || t < p.from_ns || t >= p.until_ns) continue;
+    const int64_t interval = (t - p.from_ns) / p.every_ns;
+    const int64_t room = std::max<int64_t>(0, p.every_ns - p.for_ns);
+    const int64_t offset =
+        p.random && room > 0 ? static_cast<int64_t>(mix(p.seed ^ static_cast<uint64_t>(interval)) % (room + 1)) : 0;
+    const int64_t begin = p.from_ns + interval * p.every_ns + offset;
+    if (t >= begin && t < begin + p.for_ns) return begin + p.for_ns;
+  }
+  return 0;
 }
 
 int64_t SimulatedExecutor::next_release_ns() const {
@@ -27,6 +59,21 @@ void SimulatedExecutor::run_until(int64_t end_ns) {
       }
     }
     if (!next) return;
+    if (next->next_k != next->late_k) {
+      if (const int64_t end = stall_end(*next, next_ns)) {
+        const uint64_t newest = next->task->rate().last_release_at_or_before(end);
+        auto& stats = next->task->stats();
+        if (newest > next->next_k) {
+          const uint64_t skipped = newest - next->next_k;
+          stats.slips.store(stats.slips.load(std::memory_order_relaxed) + skipped, std::memory_order_relaxed);
+          if (skipped > stats.longest_slip.load(std::memory_order_relaxed))
+            stats.longest_slip.store(skipped, std::memory_order_relaxed);
+          next->next_k = newest;
+        }
+        next->late_k = newest;  // runs, late: its time is inside the stall
+        continue;
+      }
+    }
     Tick tick;
     tick.time_ns = next_ns;
     tick.period_ns = next->task->rate().period_ns();

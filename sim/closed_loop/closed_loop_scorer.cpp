@@ -3,20 +3,21 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 
 namespace gondola::closed_loop {
 
 namespace {
 constexpr uint8_t kStop = 0, kSineScan = 2, kScienceScan = 3;
-constexpr uint8_t kInsideRight = 3, kInsideLeft = 4;
+constexpr uint8_t kBeyondLeft = 1, kInsideRight = 3, kInsideLeft = 4, kBeyondRight = 6;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 bool is_scan(uint8_t mode) { return mode == kSineScan || mode == kScienceScan; }
 }  // namespace
 
 ClosedLoopScorer::ClosedLoopScorer(std::string name) : Component(std::move(name)) {
   param({"warmup_half_scans", "1", 0, 100, 2, Commandable::no,
-         "half-scans after a scan command before its frames are scored (the start-up transient)", true},
+         "half periods (T/2) after the approach before a scan's frames are scored (its start-up transient)", true},
         warmup_half_scans_);
   param({"max_trace_s", "s", 1, 86400 * 2, 1200, Commandable::no, "length of the frame trace kept for figures"},
         max_trace_s_);
@@ -85,8 +86,15 @@ void ClosedLoopScorer::close_frame(const Tick& tick) {
   const uint32_t half_scans = mode_status.has_value() ? mode_status->half_scans() : 0;
   ++frames_;
 
-  // Scan bookkeeping: a new scan command restarts the warm-up count.
-  if (is_scan(mode) && !scanning_) scan_start_half_scans_ = half_scans;
+  // Scan bookkeeping: entering a scan mode restarts the warm-up, which ends warmup_half_scans
+  // half periods after the approach (the first frame inside the scan's range), fixed then.
+  if (is_scan(mode) && !scanning_) approach_end_s_ = score_from_s_ = -1;
+  if (is_scan(mode) && approach_end_s_ < 0 && region != 0 && region != kBeyondLeft && region != kBeyondRight &&
+      mode_status.has_value() && mode_status->peak_rate_dps() > 0) {
+    approach_end_s_ = t_s;
+    const double period_s = 2.0 * std::numbers::pi * mode_status->amplitude_deg() / mode_status->peak_rate_dps();
+    score_from_s_ = t_s + warmup_half_scans_ * 0.5 * period_s;
+  }
   if (is_scan(mode) && half_scans != last_half_scans_) {
     if (half_scan_times_.size() < half_scan_times_.capacity()) half_scan_times_.push_back(t_s);
   }
@@ -98,13 +106,13 @@ void ClosedLoopScorer::close_frame(const Tick& tick) {
   last_mode_ = mode;
   last_half_scans_ = half_scans;
 
-  const bool warm = scanning_ && half_scans >= scan_start_half_scans_ + static_cast<uint32_t>(warmup_half_scans_);
+  const bool warm = scanning_ && score_from_s_ >= 0 && t_s >= score_from_s_;
   // A frame whose ticks slipped (real time) holds fewer gyro samples than a period's: counted,
-  // not scored. A frame in which the request's region changed belongs to neither: not scored.
+  // not scored. A frame in which the modes had no pointing solution (no region) is counted too.
   const double expected_n = 1e9 / frame_rate_hz_ / static_cast<double>(tick.period_ns);
   const double n = static_cast<double>(frame_n_);
   const bool whole_frame = n >= 0.75 * expected_n && n <= 1.25 * expected_n;
-  const bool in_scan = warm && !turn_around && !frame_mixed_ && (region == kInsideRight || region == kInsideLeft);
+  const bool in_scan = warm && region != 0;
   const bool scored = in_scan && whole_frame;
   if (in_scan && !whole_frame) ++irregular_;
   if (warm && region == 0) ++interrupted_;
@@ -114,6 +122,10 @@ void ClosedLoopScorer::close_frame(const Tick& tick) {
     err_true_sq_ += e_true * e_true;
     noise_sq_ += noise * noise;
     ++scored_;
+    if (!turn_around && !frame_mixed_ && (region == kInsideRight || region == kInsideLeft)) {
+      between_turns_err_sq_ += e * e;
+      ++between_turns_;
+    }
   }
   if (warm) peak_rate_ = std::max(peak_rate_, std::abs(true_mean));
   rw_max_abs_ = std::max(rw_max_abs_, std::abs(tr.rw_speed_dps()));
@@ -208,6 +220,9 @@ void ClosedLoopScorer::report(MetricSink& sink) const {
   sink.metric("rate_err_rms_dps", scored_ ? std::sqrt(err_sq_ / n) : kNaN);
   sink.metric("rate_err_rms_true_dps", scored_ ? std::sqrt(err_true_sq_ / n) : kNaN);
   sink.metric("gyro_noise_rms_dps", scored_ ? std::sqrt(noise_sq_ / n) : kNaN);
+  sink.metric("rate_err_rms_between_turns_dps",
+              between_turns_ ? std::sqrt(between_turns_err_sq_ / static_cast<double>(between_turns_)) : kNaN);
+  sink.metric("scoring_from_s", score_from_s_ >= 0 ? score_from_s_ : kNaN);
   sink.metric("peak_rate_dps", peak_rate_);
   sink.metric("rw_speed_max_abs_dps", rw_max_abs_);
   sink.metric("el_steps", static_cast<double>(steps_.size()));

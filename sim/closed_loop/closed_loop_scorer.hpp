@@ -3,7 +3,12 @@
 // software's own signals. Runs on the fast task next to the plant so that it sees every gyro
 // sample: each frame (1/120 s of this task's clock, the modes' period) averages the gyro, the
 // true inertial rate and the az rate request in force over the same ticks, and compares them.
-//   - az rate error (gyro and true), scanning inside the scan (turn-arounds excluded), after a warm-up;
+//   - az rate error (gyro and true) over every frame of a scan from a start fixed in advance: the
+//     end of the approach (the first frame inside the scan's range) plus warmup_half_scans half
+//     periods T/2 of the scan commanded; turn-arounds, overshoots beyond an endpoint and region
+//     changes are scored like the rest, so a glitch of the law is never left out. Frames whose
+//     ticks slipped (real time) are counted apart, and so are frames in which the modes had no
+//     pointing solution. The error between turn-arounds alone is reported too;
 //   - gyro noise (gyro minus truth), peak rate, scan period from the direction changes;
 //   - RW speed extremes, the RW speed ring-down after scan -> stop (for the E5 check);
 //   - elevation steps: settled error, settle time, slew rate.
@@ -87,10 +92,13 @@ class ClosedLoopScorer final : public Component {
   // Scoring accumulators.
   double err_sq_ = 0, err_true_sq_ = 0, noise_sq_ = 0;
   uint64_t scored_ = 0;
+  double between_turns_err_sq_ = 0;  // of the scored frames inside the scan, away from turn-arounds
+  uint64_t between_turns_ = 0;
+  double approach_end_s_ = -1, score_from_s_ = -1;  // < 0: not yet known
   uint64_t irregular_ = 0;  // scanning frames of far from one period's gyro samples (slipped ticks)
   uint64_t interrupted_ = 0;  // scanning frames whose request carried no region (the modes held the rate at 0)
   double peak_rate_ = 0, rw_max_abs_ = 0;
-  uint32_t scan_start_half_scans_ = 0, last_half_scans_ = 0;
+  uint32_t last_half_scans_ = 0;
   uint8_t last_mode_ = 0;
   bool scanning_ = false;
   std::vector<double> half_scan_times_;

@@ -1,5 +1,6 @@
 #include "sim/closed_loop/scenario_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "runtime/fixed_text.hpp"
@@ -57,6 +58,43 @@ void parse_param(XmlReader& r, xmlNode* n, Scenario& s) {
   s.params.push_back(p);
 }
 
+void parse_stall(XmlReader& r, xmlNode* n, Scenario& s) {
+  r.allowed_attributes(n, {"task", "every_ms", "for_ms", "from_s", "until_s", "regular", "seed"});
+  ScenarioStall st;
+  st.where = r.where(n);
+  st.task = r.required(n, "task", "fast");
+  st.every_ms = r.number(n, "every_ms", 0.01, 1e7, "ms").value_or(0);
+  if (!r.attr(n, "every_ms")) r.problem(n, "missing attribute 'every_ms' (e.g. every_ms=\"40\")");
+  st.for_ms = r.number(n, "for_ms", 0.001, 1e7, "ms").value_or(0);
+  if (!r.attr(n, "for_ms")) r.problem(n, "missing attribute 'for_ms' (e.g. for_ms=\"5\")");
+  if (st.for_ms > st.every_ms)
+    r.problem(n, "for_ms=\"" + std::to_string(st.for_ms) + "\" is longer than every_ms: a task stalled all the time never runs");
+  st.from_s = r.number(n, "from_s", 0, 1e7, "s").value_or(0);
+  st.until_s = r.number(n, "until_s", 0, 1e7, "s").value_or(1e7);
+  if (const auto regular = r.attr(n, "regular")) {
+    if (*regular != "true" && *regular != "false") r.problem(n, "regular=\"" + *regular + "\": expected true or false");
+    st.regular = *regular == "true";
+  }
+  st.seed = static_cast<uint64_t>(r.integer(n, "seed", 0, 1L << 40).value_or(1));
+  s.stalls.push_back(st);
+}
+
+void parse_delay(XmlReader& r, xmlNode* n, Scenario& s) {
+  r.allowed_attributes(n, {"to", "latency_ms", "jitter_ms", "seed"});
+  ScenarioDelay d;
+  d.where = r.where(n);
+  const std::string to = r.required(n, "to", "az.rate_request");
+  const auto dot = to.find('.');
+  if (!to.empty() && (dot == std::string::npos || dot == 0 || dot + 1 == to.size()))
+    r.problem(n, "to=\"" + to + "\": expected component.port (e.g. az.rate_request)");
+  else if (!to.empty())
+    d.to = {to.substr(0, dot), to.substr(dot + 1)};
+  d.latency_ms = r.number(n, "latency_ms", 0, 1e6, "ms").value_or(0);
+  d.jitter_ms = r.number(n, "jitter_ms", 0, 1e6, "ms").value_or(0);
+  d.seed = static_cast<uint64_t>(r.integer(n, "seed", 0, 1L << 40).value_or(1));
+  s.delays.push_back(d);
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& xml_text, const std::string& file_name) {
@@ -78,8 +116,12 @@ Scenario parse_scenario(const std::string& xml_text, const std::string& file_nam
       parse_command(r, ch, s);
     } else if (is_element(ch, "param")) {
       parse_param(r, ch, s);
+    } else if (is_element(ch, "stall")) {
+      parse_stall(r, ch, s);
+    } else if (is_element(ch, "delay")) {
+      parse_delay(r, ch, s);
     } else {
-      r.unexpected_child(ch, "scenario", "<description>, <command> or <param>");
+      r.unexpected_child(ch, "scenario", "<description>, <command>, <param>, <stall> or <delay>");
     }
   }
   r.throw_if_problems();
@@ -112,6 +154,32 @@ void check_scenario(const Scenario& scenario, const DeploymentSpec& deployment, 
     if (!instance->parameters().set(p.name, p.value, p.at_s ? SetOrigin::command : SetOrigin::deployment, reason,
                                     [](Reason&) { return true; }))
       problems.push_back({p.where, std::string(text_of(reason))});
+  }
+  std::vector<std::string> tasks;
+  for (const auto& p : deployment.processes)
+    for (const auto& t : p.tasks) tasks.push_back(t.name);
+  for (const auto& st : scenario.stalls)
+    if (std::find(tasks.begin(), tasks.end(), st.task) == tasks.end()) {
+      const std::string_view hint = nearest_name(st.task, tasks);
+      problems.push_back({st.where, "no task '" + st.task + "' in deployment " + deployment.name +
+                                        (hint.empty() ? "" : "; did you mean '" + std::string(hint) + "'?")});
+    }
+  for (const auto& d : scenario.delays) {
+    const ConnectionSpec* feeding = nullptr;
+    for (const auto& c : deployment.connections)
+      if (c.to.str() == d.to.str()) feeding = &c;
+    const TaskSpec *from_task = nullptr, *to_task = nullptr;
+    if (feeding) {
+      deployment.find_component(feeding->from.component, nullptr, &from_task);
+      deployment.find_component(feeding->to.component, nullptr, &to_task);
+    }
+    if (!feeding) {
+      problems.push_back({d.where, "no connection of deployment " + deployment.name + " goes to " + d.to.str() +
+                                       "; a <delay> names the input end of a <connect>"});
+    } else if (from_task == to_task) {
+      problems.push_back({d.where, d.to.str() + " is fed by " + feeding->from.str() +
+                                       " in the same task; a <delay> models a link between tasks or processes"});
+    }
   }
   if (!scenario.commands.empty() && !player)
     problems.push_back({Where{scenario.file, 0, "scenario"},

@@ -117,6 +117,12 @@ TEST(CliErrors, RealTimeOptionsOnSimulatedTimeAreRefusedNotIgnored) {
   expect_usage_error("run deploy/sim.xml --duration 0.1 --no-dds", "--no-dds applies to real time only");
 }
 
+TEST(CliErrors, ABusyHostOrALateLinkOfAScenarioIsSimulatedTimeOnly) {
+  expect_usage_error("run deploy/sim.xml --realtime --no-dds --scenario sine-scan-busy-host --duration 0.1",
+                     "<stall> models a busy host on simulated time; on real time take a CPU away with "
+                     "`gondola bench steal`");
+}
+
 TEST(CliErrors, RunHelpListsTheScenarios) {
   const Result r = gondola("run --help");
   EXPECT_EQ(r.status, 0) << r.out;

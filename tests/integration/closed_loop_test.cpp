@@ -101,6 +101,25 @@ TEST(Goto, ArrivesAndComesBackWithoutRunningAway) {
   EXPECT_LT(back["rw"]["speed_max_abs_dps"].get<double>(), 500.0);
 }
 
+// A busy host replayed on simulated time (sim/scenarios/sine-scan-busy-host.xml): the 13 kHz and
+// the 120 Hz task held back 5 ms in every 40 ms, as this VM's host did to the distributed
+// deployment (12.5 % of the fast releases lost), and the links between them up to 8 ms late. The
+// loop rides through: the plant and the RW loop share a task, so a stall is a late tick for both,
+// not a lost link, and the scan law projects late pointing. (When the inputs of one task aged in
+// time, the plant switched the wheel drive off ~2000 times here, the request notched at the first
+// turn-around and the score was 0.053 deg/s; 0.26 with 8 ms stalls.)
+TEST(BusyHost, TheScanMeetsTheBarThroughStallsAndLateLinks) {
+  const auto r = run("sine-scan-busy-host", 80);
+  EXPECT_GT(r["tasks"]["fast"]["slips"].get<double>(), 0.1 * 13000 * 80);
+  const auto& az = r["az"];
+  ASSERT_GT(az["scored_frames"].get<double>(), 4000);
+  EXPECT_LT(az["rate_err_rms_dps"].get<double>(), 0.02);
+  EXPECT_LT(az["rate_err_rms_true_dps"].get<double>(), 0.01);
+  // The wheel's command comes from its own task: never stale after the first tick.
+  EXPECT_LE(r["stale_input_steps"]["plant.rw_command"].get<uint64_t>(), 1u);
+  for (const auto& e : r["events"]) EXPECT_NE(e["text"].get<std::string>().rfind("rw_command stale", 0), 0u) << e.dump();
+}
+
 TEST(Determinism, TwoRunsGiveTheSameReportApartFromWallTime) {
   auto a = run("sine-scan", 40), b = run("sine-scan", 40);
   for (auto* r : {&a, &b}) {

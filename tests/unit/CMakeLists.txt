@@ -65,3 +65,5 @@ gondola_unit_test(plant_elevation_test SOURCES plant_elevation_test.cpp LIBS gon
 gondola_unit_test(plant_reference_test SOURCES plant_reference_test.cpp LIBS gondola_sim)
 gondola_unit_test(plant_consistency_test SOURCES plant_consistency_test.cpp LIBS gondola_sim)
 gondola_unit_test(plant_allocation_test SOURCES plant_allocation_test.cpp LIBS gondola_sim)
+gondola_unit_test(scenario_file_test SOURCES scenario_file_test.cpp LIBS gondola_app)
+target_compile_definitions(scenario_file_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

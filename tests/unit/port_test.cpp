@@ -130,6 +130,49 @@ TEST(SampledInput, FromAnotherTaskAgesInTime) {
   EXPECT_TRUE(sink.level.stale());
 }
 
+TEST(SampledInput, ADelayedLinkHandsEachSampleOverLateInOrderAndBunched) {
+  Source source("source");
+  Sink sink("sink");
+  source.out.connect(sink.level, Link::same_thread);
+  ASSERT_TRUE(sink.level.delay(3'000'000, 0, 1));  // 3 ms late, no jitter
+  source.step(at_ms(0));
+  sink.step(at_ms(0));
+  EXPECT_FALSE(sink.level.has_value());
+  sink.step(at_ms(2));
+  EXPECT_FALSE(sink.level.has_value());
+  sink.step(at_ms(3));
+  ASSERT_TRUE(sink.level.updated());
+  EXPECT_EQ(sink.level->header().stamp_ns(), 0);
+  EXPECT_EQ(sink.level.age_ns(), 0);  // arrived now
+  // With jitter, a sample never overtakes the one before it: some arrive together.
+  Source jittery_source("jittery_source");
+  Sink jittery("jittery");
+  jittery_source.out.connect(jittery.level, Link::same_thread);
+  ASSERT_TRUE(jittery.level.delay(0, 8'000'000, 42));
+  int64_t last_stamp = -1;
+  int bunched = 0;
+  for (int64_t ms = 0; ms < 200; ++ms) {
+    jittery_source.step(at_ms(ms));
+    jittery.step(at_ms(ms));
+    if (!jittery.level.updated()) continue;
+    const int64_t stamp = jittery.level->header().stamp_ns();
+    EXPECT_GT(stamp, last_stamp);
+    EXPECT_LE(ms * 1'000'000 - stamp, 8'000'000);
+    if (last_stamp >= 0 && stamp - last_stamp > 1'000'000) ++bunched;  // samples in between came in the same step
+    last_stamp = stamp;
+  }
+  EXPECT_GT(bunched, 10);
+}
+
+TEST(SampledInput, OnlyALinkBetweenTasksCanBeDelayed) {
+  Source source("source");
+  Sink same_task("same_task"), cross("cross");
+  source.out.connect(same_task.level, Link::same_task);
+  source.out.connect(cross.level, Link::cross_thread);
+  EXPECT_FALSE(same_task.level.delay(1'000'000, 0, 1));
+  EXPECT_FALSE(cross.level.delay(1'000'000, 0, 1));  // real time: the link's own latency
+}
+
 TEST(SampledInput, AcceptsExactlyOneWriter) {
   Sink sink("sink");
   testing::Harness h;

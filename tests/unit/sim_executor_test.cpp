@@ -93,6 +93,69 @@ TEST(SimulatedExecutor, DtIsTheExactTimeSinceTheTasksPreviousStep) {
     EXPECT_DOUBLE_EQ(log[i].dt_s, (log[i].time_ns - log[i - 1].time_ns) * 1e-9);
 }
 
+TEST(SimulatedExecutor, AStalledTaskSkipsItsReleasesAndRunsTheLastOneAsTheRealTimeExecutorWouldWhileTheOthersGoOn) {
+  // 1 kHz and 100 Hz; the 1 kHz task is held back 5.5 ms at the start of every 20 ms.
+  std::vector<Step> log;
+  Recorder fast_c("fast", 0, log), slow_c("slow", 1, log);
+  Task fast("fast", Rate::parse("1000")), slow("slow", Rate::parse("100"));
+  fast.add(fast_c);
+  slow.add(slow_c);
+  SimulatedExecutor ex;
+  ex.add(fast);
+  ex.add(slow);
+  StallPlan plan;
+  plan.every_ns = 20'000'000;
+  plan.for_ns = 5'500'000;
+  plan.random = false;
+  ex.stall(fast, plan);
+  ex.run_until(100'000'000);
+  std::vector<uint64_t> fast_k;
+  int n_slow = 0;
+  for (const Step& s : log) {
+    if (s.task == 1) ++n_slow;
+    if (s.task == 0) fast_k.push_back(s.index);
+  }
+  EXPECT_EQ(n_slow, 10);  // the other task is not held back
+  // In each 20 ms: releases 0..5 fall in the stall, 5 (the last before it ends) runs; 6..19 as usual.
+  ASSERT_GE(fast_k.size(), 16u);
+  EXPECT_EQ(fast_k[0], 5u);
+  EXPECT_EQ(fast_k[1], 6u);
+  EXPECT_EQ(fast_k[15], 25u);
+  EXPECT_EQ(fast.stats().slips.load(), 5u * 5u);
+  EXPECT_EQ(fast.stats().ticks.load(), 100u - 25u);
+  EXPECT_EQ(fast.stats().longest_slip.load(), 5u);
+  // dt after a stall is the time since the step before it.
+  for (std::size_t i = 1; i < log.size(); ++i) {
+    if (log[i].task == 0 && log[i].index == 25) {
+      EXPECT_NEAR(log[i].dt_s, 0.006, 1e-12);
+    }
+  }
+}
+
+TEST(SimulatedExecutor, RandomStallsAreTheSameOnEveryRun) {
+  auto run = [] {
+    std::vector<Step> log;
+    Recorder c("c", 0, log);
+    Task t("t", Rate::parse("13000"));
+    t.add(c);
+    SimulatedExecutor ex;
+    ex.add(t);
+    StallPlan plan;
+    plan.every_ns = 40'000'000;
+    plan.for_ns = 5'000'000;
+    plan.seed = 7;
+    ex.stall(t, plan);
+    ex.run_until(1'000'000'000);
+    std::vector<uint64_t> k;
+    for (const Step& s : log) k.push_back(s.index);
+    return std::make_pair(k, t.stats().slips.load());
+  };
+  const auto a = run(), b = run();
+  EXPECT_EQ(a, b);
+  // 25 stalls of 5 ms at 13 kHz: 65 releases each, one of which runs late.
+  EXPECT_EQ(a.second, 25u * 64u);
+}
+
 TEST(SimulatedExecutor, ContinuesWhereItStopped) {
   std::vector<Step> a_log, b_log;
   Recorder a("a", 0, a_log), b("b", 0, b_log);
