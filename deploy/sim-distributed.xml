@@ -5,11 +5,12 @@
      pcm      the flight computer's 120 Hz frame: observing modes, pivot and elevation;
      monitor  a console for the operator: the live score and the health of every process.
      Every connection between two processes is a DDS topic named after its output port.
-     Start it all on one machine with: gondola launch deploy/sim-distributed.xml; across two hosts,
-     each runs its own share: gondola launch deploy/sim-distributed.xml with host gondola or ground
-     (see README.md). -->
+     Start it all on one machine with: gondola launch deploy/sim-distributed.xml. Each process
+     names the computer it belongs on (acs: the ACS, pcm: the flight computer fc, monitor: the
+     ground); on separate machines each starts its own share (gondola launch, option host; see README.md and
+     docs/two-hosts.md). -->
 <deployment name="sim-distributed" domain="42" qos="qos.xml">
-  <process name="acs" host="gondola" restart="never">
+  <process name="acs" host="acs" restart="never">
     <task name="fast" rate_hz="13000" priority="80" cpu="1">
       <component name="plant" type="GondolaPlant"/>
       <component name="az" type="ReactionWheelLoop">
@@ -19,7 +20,7 @@
       <component name="scorer" type="ClosedLoopScorer"/>
     </task>
   </process>
-  <process name="pcm" host="gondola" restart="never">
+  <process name="pcm" host="fc" restart="never">
     <task name="frame" rate_hz="120" priority="60">
       <component name="sky" type="SkyClock"/>
       <component name="scenario" type="ScenarioPlayer"/>

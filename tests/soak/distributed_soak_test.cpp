@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -62,6 +63,18 @@ TEST(DistributedSoak, TheCanonicalScanAcrossProcessesLosesNoReliableSampleAndMee
     EXPECT_EQ(reliable_lost, 0u) << p;
     EXPECT_GT(received, 0u) << p;
   }
+  // What the run was like, for the record (measured, not asserted): the fast task's slips and why,
+  // the machine's steal time, and the worst age of the 120 Hz links into acs.
+  const auto& acs = r["processes"]["acs"]["report"];
+  std::printf("soak: az rate error %.4f deg/s (true %.4f), scored %.0f, irregular %.0f | %s\n",
+              r["az"].value("rate_err_rms_dps", -1.0), r["az"].value("rate_err_rms_true_dps", -1.0),
+              r["az"].value("scored_frames", 0.0), r["az"].value("irregular_frames", 0.0),
+              acs.value("timing_note", std::string("fast: no slip")).c_str());
+  for (const auto& t : acs["dds"])
+    if (t.contains("age_us"))
+      std::printf("soak: link %s age p50 %.2f p99 %.2f max %.2f ms\n", t["topic"].get<std::string>().c_str(),
+                  t["age_us"]["p50"].get<double>() * 1e-3, t["age_us"]["p99"].get<double>() * 1e-3,
+                  t["age_us"]["max"].get<double>() * 1e-3);
   // The scan was scored across the processes, and met the bar.
   ASSERT_TRUE(r["az"].is_object());
   ASSERT_TRUE(r["az"]["rate_err_rms_dps"].is_number()) << r["az"].dump();
