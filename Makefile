@@ -18,7 +18,7 @@ build: configure
 	@cmake --build $(BUILD_DIR) -j$(JOBS)
 
 demo: build
-	@$(BUILD_DIR)/gondola launch deploy/sim-distributed.xml --scenario sine-scan-short --duration 60 --domain 42 --out $(DEMO_OUT)
+	@$(BUILD_DIR)/gondola launch deploy/sim-distributed.xml --scenario sine-scan-short --duration 60 --domain 42 --probe 10 --out $(DEMO_OUT)
 
 test: build
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 900

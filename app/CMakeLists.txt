@@ -1,6 +1,7 @@
 add_library(gondola_app STATIC
   bench_steal.cpp
   bench_timing.cpp
+  timing_reference.cpp
   cli.cpp
   closed_loop_report.cpp
   cmd_bench.cpp

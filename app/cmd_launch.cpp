@@ -3,6 +3,7 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/launcher.hpp"
+#include "app/timing_reference.hpp"
 
 namespace gondola::app {
 
@@ -36,6 +37,7 @@ void print_launch_summary(const nlohmann::json& r, const std::string& out_dir) {
     std::fprintf(stderr, "  az rate error %.4f deg/s RMS (true %.4f, gyro noise %.4f), peak rate %.3f deg/s\n",
                  r["az"]["rate_err_rms_dps"].get<double>(), r["az"]["rate_err_rms_true_dps"].get<double>(),
                  r["az"]["gyro_noise_rms_dps"].get<double>(), r["az"]["peak_rate_dps"].get<double>());
+  if (r.contains("timing_reference")) std::fprintf(stderr, "%s", compare_with_reference(r["timing_reference"], r).c_str());
   if (r.contains("figures"))
     for (const auto& f : r["figures"]) std::fprintf(stderr, "  figure: %s\n", f.get<std::string>().c_str());
   std::fprintf(stderr, "report: %s/report.json (%s)\n", out_dir.c_str(),
@@ -45,7 +47,8 @@ void print_launch_summary(const nlohmann::json& r, const std::string& out_dir) {
 }  // namespace
 
 int cmd_launch(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {"--quiet"}, {"--duration", "--out", "--host", "--domain", "--scenario", "--stop-timeout"});
+  cli::Args args(argv, {"--quiet"},
+                 {"--duration", "--out", "--host", "--domain", "--scenario", "--stop-timeout", "--probe"});
   if (args.positional().size() != 1) throw cli::UsageError("expected one deployment file");
   LaunchOptions o;
   o.deployment_file = args.positional()[0];
@@ -57,6 +60,7 @@ int cmd_launch(const std::vector<std::string>& argv) {
   o.scenario = args.get_or("--scenario", "");
   o.quiet = args.flag("--quiet");
   o.stop_timeout_s = args.number_in("--stop-timeout", 5, 0.1, 600);
+  o.probe_s = args.number_in("--probe", 0, 0, 600);
   o.out_dir = args.get_or("--out", "launch-out");
   const auto report = launch_deployment(o);
   print_launch_summary(report, o.out_dir);

@@ -18,12 +18,14 @@ const std::vector<Command>& commands() {
        cmd_run},
       {"launch", "start every process of a deployment as its own OS process, supervised",
        "usage: gondola launch DEPLOY.xml [--duration S] [--out DIR] [--host NAME] [--domain N] [--scenario NAME]\n"
-       "                     [--stop-timeout S] [--quiet]\n"
+       "                     [--stop-timeout S] [--probe S] [--quiet]\n"
        "  runs `gondola run DEPLOY.xml --process P --realtime` for each <process> (or each of --host NAME),\n"
        "  forwards their stderr as [P] lines, stops them in reverse order on SIGINT/SIGTERM (SIGKILL after\n"
        "  --stop-timeout), restarts them as their restart= policy says, and writes DIR/report.json\n"
        "  (default DIR: launch-out) with each process's report and exit status.\n"
-       "  --domain N   DDS domain for every process, so that launches side by side never meet",
+       "  --domain N   DDS domain for every process, so that launches side by side never meet\n"
+       "  --probe S    first run a bare task like the fastest real-time one (gondola bench timing) and\n"
+       "               cyclictest, S s each, and print the deployment's timing against theirs",
        cmd_launch},
       {"check", "validate a deployment without running it",
        "usage: gondola check DEPLOY.xml\n  prints 'ok' or every problem with file:line, and exits 2 on problems",

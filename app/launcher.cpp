@@ -21,6 +21,7 @@
 #include "app/registry_all.hpp"
 #include "app/report_json.hpp"
 #include "app/runner.hpp"
+#include "app/timing_reference.hpp"
 #include "runtime/assembly.hpp"
 #include "runtime/cpu_placement.hpp"
 #include "runtime/deployment.hpp"
@@ -237,6 +238,14 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
   if (out_error)
     throw cli::UsageError("--out " + options.out_dir + ": cannot create the directory (" + out_error.message() + ")");
 
+  nlohmann::json reference;
+  if (options.probe_s > 0) {
+    const std::string task = fastest_realtime_task(spec, options.host);
+    if (!options.quiet && !task.empty())
+      std::fprintf(stderr, "gondola launch: measuring the machine first: a bare task like %s, %.0f s each with the "
+                   "timing probe and cyclictest ...\n", task.c_str(), options.probe_s);
+    reference = measure_timing_reference(spec, task, options.probe_s, self_exe());
+  }
   install_stop_handlers();
   signal(SIGPIPE, SIG_IGN);
   // The launcher's own thread stays off this host's real-time CPUs too (each child applies its own).
@@ -317,6 +326,7 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
   }
   report["processes"] = processes;
   report["all_processes_ok"] = all_ok;
+  if (!reference.is_null()) report["timing_reference"] = reference;
   write_json(options.out_dir, "report.json", report);
   return report;
 }

@@ -20,6 +20,7 @@ struct LaunchOptions {
   std::string scenario;
   bool quiet = false;
   double stop_timeout_s = 5.0;       // SIGTERM, then SIGKILL after this
+  double probe_s = 0;                // > 0: first measure the machine (timing_reference.hpp) this long
 };
 
 // Runs to completion (all processes ended, duration elapsed, or a signal) and returns the merged report.

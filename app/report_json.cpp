@@ -27,6 +27,10 @@ nlohmann::json task_json(const Task& task, bool with_timing) {
     j["cpu"] = task.options().cpu;
     j["lateness_us"] = histogram_us(s.lateness_ns);
     j["exec_us"] = histogram_us(s.exec_ns);
+    nlohmann::json by_component = nlohmann::json::object();
+    for (std::size_t i = 0; i < task.components().size(); ++i)
+      by_component[task.components()[i]->name()] = histogram_us(task.component_exec_ns(i));
+    j["exec_us_by_component"] = by_component;
     const uint64_t releases = s.ticks.load() + s.slips.load();
     j["slip_pct"] = releases ? 100.0 * static_cast<double>(s.slips.load()) / static_cast<double>(releases) : 0.0;
     j["longest_slip_releases"] = s.longest_slip.load();

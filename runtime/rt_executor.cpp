@@ -85,7 +85,10 @@ RealtimeExecutor::RealtimeExecutor(RealtimeOptions options) : options_(options) 
 
 RealtimeExecutor::~RealtimeExecutor() { stop(); }
 
-void RealtimeExecutor::add(Task& task) { tasks_.push_back(&task); }
+void RealtimeExecutor::add(Task& task) {
+  task.time_components();
+  tasks_.push_back(&task);
+}
 
 int64_t RealtimeExecutor::now_ns() const { return monotonic_ns() - epoch_ns_; }
 

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include "runtime/clock.hpp"
 #include "runtime/fixed_text.hpp"
 
 namespace gondola {
@@ -58,9 +59,24 @@ void Task::apply_parameter_commands() {
   }
 }
 
+void Task::add(Component& component) {
+  components_.push_back(&component);
+  component_exec_ns_.push_back(std::make_unique<Histogram>());
+}
+
 void Task::step(const Tick& tick) {
   if (parameter_inbox_.size() > 0) apply_parameter_commands();
-  for (auto* c : components_) c->step(tick);
+  if (!timed_) {
+    for (auto* c : components_) c->step(tick);
+    return;
+  }
+  int64_t before = monotonic_ns();
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    components_[i]->step(tick);
+    const int64_t after = monotonic_ns();
+    component_exec_ns_[i]->record(after - before);
+    before = after;
+  }
 }
 
 }  // namespace gondola

@@ -3,6 +3,7 @@
 // parameter commands from its inbox (one reader: this task's thread) and answers in its outbox.
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,9 +46,12 @@ class Task {
  public:
   Task(std::string name, Rate rate, TaskOptions options = {});
 
-  void add(Component& component) { components_.push_back(&component); }
+  void add(Component& component);
   // Applies pending parameter commands, then steps every component in order.
   void step(const Tick& tick);
+  // Real time: each component's step, timed (the same order as components()); before start.
+  void time_components() { timed_ = true; }
+  const Histogram& component_exec_ns(std::size_t i) const { return *component_exec_ns_[i]; }
 
   const std::string& name() const { return name_; }
   const Rate& rate() const { return rate_; }
@@ -67,6 +71,8 @@ class Task {
   Rate rate_;
   TaskOptions options_;
   std::vector<Component*> components_;
+  std::vector<std::unique_ptr<Histogram>> component_exec_ns_;
+  bool timed_ = false;
   TaskStats stats_;
   SpscQueue<msg::ParameterSet> parameter_inbox_{64};
   SpscQueue<msg::ParameterAck> parameter_outbox_{64};

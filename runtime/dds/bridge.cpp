@@ -175,7 +175,14 @@ void Bridge::add_outbound(OutputBase& port, const std::string& topic, int64_t mi
   for (const auto& o : out_)
     if (o.glue->topic() == topic) return;
   const TypeGlue& g = glue_for(port.type_name(), port.full_name());
-  out_.push_back(OutEndpoint{g.outbound(port, participant_.writer(topic, g), topic, min_interval_ns, &doorbell_), &g});
+  out_.push_back(OutEndpoint{g.outbound(port, participant_.writer(topic, g), topic, min_interval_ns, bell_for(port)), &g});
+}
+
+Doorbell* Bridge::bell_for(const OutputBase& port) {
+  const Task* task = assembly_.task_of(port.owner().name());
+  const bool pinned = task && task->options().cpu >= 0 && task->options().priority > 0;
+  polled_taps_ = polled_taps_ || pinned;
+  return pinned ? nullptr : &doorbell_;
 }
 
 // One reader per topic, feeding every input of this process that the topic's output connects to.
@@ -244,7 +251,9 @@ void Bridge::run_outbound() {
   pthread_setname_np(pthread_self(), "dds-out");
   int64_t next_service = monotonic_ns();
   while (!stop_.load(std::memory_order_relaxed)) {
-    doorbell_.wait(std::max<int64_t>(0, next_service - monotonic_ns()));
+    int64_t timeout = std::max<int64_t>(0, next_service - monotonic_ns());
+    if (polled_taps_) timeout = std::min(timeout, options_.pinned_poll_ns);
+    doorbell_.wait(timeout);
     pump_outbound();
     const int64_t mono = monotonic_ns();
     if (mono >= next_service) {

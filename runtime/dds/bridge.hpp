@@ -6,6 +6,9 @@
 //  - "dds-out" sleeps on a doorbell that a port rings when it hands a sample over (at most once
 //    per wake-up: runtime/doorbell.hpp) and writes it at once; every 10 ms it also sends events
 //    and parameter acknowledgements, and once a second the health topics.
+//    A task pinned to a CPU of its own never rings: waking a thread on another CPU sends an
+//    interrupt, which on a VM is an exit to the host, and measured here it cost the 13 kHz task
+//    its CPU (steal) and 3-5x the slips. What such a task hands over is polled every millisecond.
 //  - each connection to another process: a topic named after its output port ("plant.gyro");
 //  - each <telemetry> tap: "tlm/<component>.<port>", decimated to its rate;
 //  - each command queue (QueuedInput): "cmd/<component>.<port>", for the ground;
@@ -41,6 +44,7 @@ struct BridgeOptions {
   int domain = 0;
   std::string process;                  // this process's name (heartbeats, timing)
   int64_t service_ns = 10'000'000;      // how often events and parameter acks are looked for
+  int64_t pinned_poll_ns = 1'000'000;   // how often the outputs of tasks pinned to a CPU are looked at
   std::function<int64_t()> now_ns;      // the executor's time base, for arrival stamps
   std::function<bool()> realtime;       // whether the executor got real-time scheduling
   // Every event record of every component goes here (after being published).
@@ -101,6 +105,7 @@ class Bridge {
     const TypeGlue* type;
   };
   void add_outbound(OutputBase& port, const std::string& topic, int64_t min_interval_ns);
+  Doorbell* bell_for(const OutputBase& port);
   void add_inbound(InputBase& port, const std::string& topic, bool external);
   void run_inbound();
   void run_outbound();
@@ -146,6 +151,7 @@ class Bridge {
   int64_t started_ns_ = 0;
   std::atomic<bool> stop_{false};
   Doorbell doorbell_;
+  bool polled_taps_ = false;  // some tap does not ring (its task is pinned): poll every pinned_poll_ns
   std::unique_ptr<fdds::WaitSet> waitset_;
   std::unique_ptr<fdds::GuardCondition> stop_condition_;
   std::thread in_thread_, out_thread_;

@@ -1,0 +1,144 @@
+#include "app/timing_reference.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "app/report_json.hpp"
+#include "runtime/machine_time.hpp"
+
+namespace gondola::app {
+
+namespace {
+
+const TaskSpec* find_task(const DeploymentSpec& spec, const std::string& path, const ProcessSpec** process) {
+  for (const auto& p : spec.processes)
+    for (const auto& t : p.tasks)
+      if (p.name + "/" + t.name == path) {
+        *process = &p;
+        return &t;
+      }
+  return nullptr;
+}
+
+std::string run_and_read(const std::string& command) {
+  std::string out;
+  if (FILE* f = popen((command + " 2>/dev/null").c_str(), "r")) {
+    char buf[4096];
+    while (std::size_t n = fread(buf, 1, sizeof buf, f)) out.append(buf, n);
+    pclose(f);
+  }
+  return out;
+}
+
+double whole_machine_steal_pct(const std::map<std::string, CpuTimes>& before) {
+  const auto shares = cpu_shares(before, read_cpu_times());
+  auto it = shares.find("cpu");
+  return it == shares.end() ? 0.0 : it->second.steal_pct;
+}
+
+// "T: 0 ( 1234) P:80 I:77 C: 129870 Min: 1 Act: 3 Avg: 4 Max: 123" -> avg, max (µs).
+bool parse_cyclictest(const std::string& text, double& avg_us, double& max_us) {
+  const auto avg = text.rfind("Avg:"), max = text.rfind("Max:");
+  if (avg == std::string::npos || max == std::string::npos) return false;
+  avg_us = std::stod(text.substr(avg + 4));
+  max_us = std::stod(text.substr(max + 4));
+  return true;
+}
+
+}  // namespace
+
+std::string fastest_realtime_task(const DeploymentSpec& spec, const std::string& host) {
+  std::string best;
+  double best_hz = 0;
+  for (const auto& p : spec.processes) {
+    if (!host.empty() && p.host != host) continue;
+    for (const auto& t : p.tasks)
+      if (t.priority > 0 && t.rate.hz() > best_hz) {
+        best_hz = t.rate.hz();
+        best = p.name + "/" + t.name;
+      }
+  }
+  return best;
+}
+
+nlohmann::json measure_timing_reference(const DeploymentSpec& spec, const std::string& task_path, double seconds,
+                                        const std::string& gondola_exe) {
+  const ProcessSpec* process = nullptr;
+  const TaskSpec* task = find_task(spec, task_path, &process);
+  if (!task) return nullptr;
+  nlohmann::json j = {{"task", task_path}, {"seconds", seconds}};
+  char args[160];
+  std::snprintf(args, sizeof args, " --rate %s --seconds %g --priority %d --cpu %d --json", task->rate.str().c_str(),
+                seconds, task->priority, task->cpu);
+  auto before = read_cpu_times();
+  try {
+    const auto probe = nlohmann::json::parse(run_and_read(gondola_exe + " bench timing" + args));
+    const double releases = probe["ticks"].get<double>() + probe["slips"].get<double>();
+    j["probe"] = {{"slip_pct", releases > 0 ? 100.0 * probe["slips"].get<double>() / releases : 0.0},
+                  {"lateness_us", probe["lateness_us"]},
+                  {"exec_us", probe["exec_us"]},
+                  {"realtime", probe["realtime"]},
+                  {"steal_pct", whole_machine_steal_pct(before)}};
+  } catch (const std::exception& e) {
+    j["probe"] = {{"error", std::string("the timing probe gave no result: ") + e.what()}};
+  }
+  before = read_cpu_times();
+  const long interval_us = std::lround(1e6 / task->rate.hz());
+  std::ostringstream cyclictest;
+  cyclictest << "cyclictest -m -q -p " << task->priority << " -i " << interval_us << " -D " << seconds;
+  if (task->cpu >= 0) cyclictest << " -a " << task->cpu;
+  double avg = 0, max = 0;
+  if (parse_cyclictest(run_and_read(cyclictest.str()), avg, max)) {
+    j["cyclictest"] = {{"command", cyclictest.str()},
+                       {"avg_us", avg},
+                       {"max_us", max},
+                       {"steal_pct", whole_machine_steal_pct(before)}};
+  } else {
+    j["cyclictest"] = {{"error", "cyclictest did not run (Debian package rt-tests; needs root for -p)"}};
+  }
+  return j;
+}
+
+std::string compare_with_reference(const nlohmann::json& reference, const nlohmann::json& launch_report) {
+  if (!reference.is_object()) return "";
+  const std::string path = reference["task"];
+  const std::string process = path.substr(0, path.find('/')), task = path.substr(path.find('/') + 1);
+  char line[256];
+  std::string out = "  timing of " + path + " against a bare task at its rate, priority and CPU, the same minute:\n";
+  const auto& p = reference["probe"];
+  if (p.contains("slip_pct")) {
+    std::snprintf(line, sizeof line, "    probe      (%4.0f s before)  slips %6.3f %%  lateness p99 %6.1f us  steal %.2f %%\n",
+                  reference["seconds"].get<double>(), p["slip_pct"].get<double>(),
+                  p["lateness_us"]["p99"].get<double>(), p["steal_pct"].get<double>());
+    out += line;
+  }
+  const auto& c = reference["cyclictest"];
+  if (c.contains("avg_us")) {
+    std::snprintf(line, sizeof line, "    cyclictest (%4.0f s before)  lateness avg %.0f us, max %.0f us  steal %.2f %%\n",
+                  reference["seconds"].get<double>(), c["avg_us"].get<double>(), c["max_us"].get<double>(),
+                  c["steal_pct"].get<double>());
+    out += line;
+  } else {
+    out += "    cyclictest: " + c.value("error", std::string("?")) + "\n";
+  }
+  const nlohmann::json* proc = nullptr;
+  if (launch_report.contains("processes") && launch_report["processes"].contains(process))
+    proc = &launch_report["processes"][process]["report"];
+  if (proc && proc->is_object() && (*proc)["tasks"].contains(task)) {
+    const auto& t = (*proc)["tasks"][task];
+    const double steal = (*proc)["machine"].contains("cpu") ? (*proc)["machine"]["cpu"]["steal_pct"].get<double>() : 0;
+    std::snprintf(line, sizeof line,
+                  "    %-10s (%4.0f s)         slips %6.3f %%  lateness p99 %6.1f us  steal %.2f %%  exec p99.9 %.1f us",
+                  path.c_str(), (*proc)["wall_time_s"].get<double>(), t["slip_pct"].get<double>(),
+                  t["lateness_us"]["p99"].get<double>(), steal, t["exec_us"]["p999"].get<double>());
+    out += line;
+    if (p.contains("slip_pct") && p["slip_pct"].get<double>() > 0) {
+      std::snprintf(line, sizeof line, "  (%.1fx the probe's slips)", t["slip_pct"].get<double>() / p["slip_pct"].get<double>());
+      out += line;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace gondola::app
