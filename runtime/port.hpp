@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/delay_line.hpp"
 #include "runtime/doorbell.hpp"
 #include "runtime/spsc_queue.hpp"
 #include "runtime/triple_buffer.hpp"
@@ -137,8 +138,11 @@ class Input final : public InputBase {
     if (channel_) {
       // The channel says what is new: a writer in another process restarts its seq from 1.
       updated_ = channel_->read(local_);
-    } else if (!line_.empty()) {
-      updated_ = pass_delayed();
+    } else if (delay_) {
+      const uint64_t seq = source_->msg.header().seq();
+      if (source_->arrival_ns != kNever && seq != last_seq_) delay_->offer(*source_);
+      last_seq_ = seq;
+      updated_ = delay_->pass(now_ns(), local_);
     } else {
       const uint64_t seq = current_->msg.header().seq();
       updated_ = has_value() && seq != last_seq_;
@@ -164,10 +168,7 @@ class Input final : public InputBase {
 
   bool delay(int64_t latency_ns, int64_t jitter_ns, uint64_t seed) override {
     if (!source_ || same_task_ || channel_) return false;
-    latency_ns_ = latency_ns;
-    jitter_ns_ = jitter_ns;
-    seed_ = seed;
-    line_.assign(kDelayCapacity, Delayed{});
+    delay_ = std::make_unique<DelayLine<Stamped<T>>>(latency_ns, jitter_ns, seed);
     current_ = &local_;
     return true;
   }
@@ -178,47 +179,10 @@ class Input final : public InputBase {
   }
 
  private:
-  // The delay line: samples of the source in the order written, each with when it reaches us.
-  struct Delayed {
-    Stamped<T> sample;
-    int64_t due_ns = 0;
-  };
-  static constexpr std::size_t kDelayCapacity = 256;
-
-  bool pass_delayed() {
-    const uint64_t seq = source_->msg.header().seq();
-    if (source_->arrival_ns != kNever && seq != last_seq_) {
-      last_seq_ = seq;
-      uint64_t h = seed_ ^ (seq * 0x9e3779b97f4a7c15ULL);
-      h = (h ^ (h >> 31)) * 0xbf58476d1ce4e5b9ULL;
-      h ^= h >> 29;
-      const int64_t jitter = jitter_ns_ > 0 ? static_cast<int64_t>(h % static_cast<uint64_t>(jitter_ns_ + 1)) : 0;
-      last_due_ns_ = std::max(last_due_ns_, source_->msg.header().stamp_ns() + latency_ns_ + jitter);
-      if (queued_ == kDelayCapacity) {  // a sample older than the whole line: drop it
-        head_ = (head_ + 1) % kDelayCapacity;
-        --queued_;
-      }
-      line_[(head_ + queued_) % kDelayCapacity] = Delayed{*source_, last_due_ns_};
-      ++queued_;
-    }
-    bool passed = false;
-    while (queued_ > 0 && line_[head_].due_ns <= now_ns()) {
-      local_ = line_[head_].sample;
-      local_.arrival_ns = line_[head_].due_ns;
-      head_ = (head_ + 1) % kDelayCapacity;
-      --queued_;
-      passed = true;
-    }
-    return passed;
-  }
-
   Stamped<T> local_;
   const Stamped<T>* current_ = &local_;
   const Stamped<T>* source_ = nullptr;
-  std::vector<Delayed> line_;
-  std::size_t head_ = 0, queued_ = 0;
-  int64_t latency_ns_ = 0, jitter_ns_ = 0, last_due_ns_ = kNever;
-  uint64_t seed_ = 0;
+  std::unique_ptr<DelayLine<Stamped<T>>> delay_;
   std::unique_ptr<TripleBuffer<Stamped<T>>> channel_;
   uint64_t last_seq_ = 0;
   bool updated_ = false;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "runtime/hash_mix.hpp"
+
 namespace gondola {
 
 void SimulatedExecutor::add(Task& task) {
@@ -17,16 +19,6 @@ void SimulatedExecutor::stall(const Task& task, const StallPlan& plan) {
     if (s.task == &task) s.stalls.push_back(plan);
 }
 
-namespace {
-
-uint64_t mix(uint64_t x) {  // splitmix64: a well-spread hash, the same on every machine
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
 
 int64_t SimulatedExecutor::stall_end(const Slot& slot, int64_t t) {
   for (const auto& p : slot.stalls) {
@@ -34,7 +26,7 @@ int64_t SimulatedExecutor::stall_end(const Slot& slot, int64_t t) {
     const int64_t interval = (t - p.from_ns) / p.every_ns;
     const int64_t room = std::max<int64_t>(0, p.every_ns - p.for_ns);
     const int64_t offset =
-        p.random && room > 0 ? static_cast<int64_t>(mix(p.seed ^ static_cast<uint64_t>(interval)) % (room + 1)) : 0;
+        p.random && room > 0 ? static_cast<int64_t>(hash_mix(p.seed ^ static_cast<uint64_t>(interval)) % (room + 1)) : 0;
     const int64_t begin = p.from_ns + interval * p.every_ns + offset;
     if (t >= begin && t < begin + p.for_ns) return begin + p.for_ns;
   }

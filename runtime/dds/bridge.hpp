@@ -152,8 +152,8 @@ class Bridge {
   std::atomic<bool> stop_{false};
   Doorbell doorbell_;
   bool polled_taps_ = false;  // some tap does not ring (its task is pinned): poll every pinned_poll_ns
+  std::unique_ptr<fdds::GuardCondition> stop_condition_;  // declared first: outlives the WaitSet it is in
   std::unique_ptr<fdds::WaitSet> waitset_;
-  std::unique_ptr<fdds::GuardCondition> stop_condition_;
   std::thread in_thread_, out_thread_;
 };
 
