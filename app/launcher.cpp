@@ -210,9 +210,11 @@ nlohmann::json read_json(const std::filesystem::path& p) {
 nlohmann::json launch_deployment(const LaunchOptions& options) {
   // Everything is checked before anything starts.
   const DeploymentSpec spec = load_checked_deployment(options.deployment_file, all_components());
-  if (!options.scenario.empty())
-    closed_loop::check_scenario(
-        closed_loop::load_scenario(closed_loop::resolve_scenario(options.scenario, spec.file)), spec, all_components());
+  if (!options.scenario.empty()) {
+    const auto scenario = closed_loop::load_scenario(closed_loop::resolve_scenario(options.scenario, spec.file));
+    closed_loop::check_scenario(scenario, spec, all_components());
+    closed_loop::check_scenario_for_real_time(scenario);
+  }
   std::vector<Child> children;
   for (const auto& p : spec.processes)
     if (options.host.empty() || p.host == options.host) {

@@ -254,17 +254,7 @@ nlohmann::json run_deployment(const RunOptions& options, const Registry& registr
     closed_loop::check_scenario(sc, spec, registry);
     duration_s = options.duration_s.value_or(sc.duration_s);
     apply_scenario(assembly, sc, duration_s, timed);
-    if (options.realtime && !timed.params.empty())
-      throw DeploymentError(timed.params.front().where,
-                            "timed <param> needs simulated time; in real time send it as a parameter command");
-    if (options.realtime && !sc.stalls.empty())
-      throw DeploymentError(sc.stalls.front().where,
-                            "<stall> models a busy host on simulated time; on real time take a CPU away with "
-                            "`gondola bench steal`");
-    if (options.realtime && !sc.delays.empty())
-      throw DeploymentError(sc.delays.front().where,
-                            "<delay> models a late link on simulated time; on real time the links have their own "
-                            "latency (in the report: dds[].age_us)");
+    if (options.realtime) closed_loop::check_scenario_for_real_time(sc);
     scenario_json = {{"name", sc.name}, {"file", sc.file}, {"description", sc.description},
                      {"commands", sc.commands.size()}};
   }

@@ -188,6 +188,20 @@ void check_scenario(const Scenario& scenario, const DeploymentSpec& deployment, 
   if (!problems.empty()) throw DeploymentError(std::move(problems));
 }
 
+void check_scenario_for_real_time(const Scenario& sc) {
+  for (const auto& p : sc.params)
+    if (p.at_s)
+      throw DeploymentError(p.where, "timed <param> needs simulated time; in real time send it as a parameter command");
+  if (!sc.stalls.empty())
+    throw DeploymentError(sc.stalls.front().where,
+                          "<stall> models a busy host on simulated time; on real time take a CPU away with "
+                          "`gondola bench steal`");
+  if (!sc.delays.empty())
+    throw DeploymentError(sc.delays.front().where,
+                          "<delay> models a late link on simulated time; on real time the links have their own "
+                          "latency (in the report: dds[].age_us)");
+}
+
 std::string resolve_scenario(const std::string& name_or_path, const std::string& deployment_file) {
   namespace fs = std::filesystem;
   if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".xml")) return name_or_path;

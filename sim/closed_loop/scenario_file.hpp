@@ -66,6 +66,10 @@ std::string resolve_scenario(const std::string& name_or_path, const std::string&
 // another task. Throws DeploymentError with the scenario's lines.
 void check_scenario(const Scenario& scenario, const DeploymentSpec& deployment, const class Registry& registry);
 
+// What a scenario cannot do on real time (timed parameters, stalls, delays: simulated time only),
+// refused with the alternative. Throws DeploymentError.
+void check_scenario_for_real_time(const Scenario& scenario);
+
 // "stop", "goto", "sine_scan", "science_scan" -> ObservingMode code; nullopt if unknown.
 std::optional<uint8_t> mode_code(const std::string& name);
 
