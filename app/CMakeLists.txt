@@ -1,4 +1,5 @@
 add_library(gondola_app STATIC
+  bench_gaps.cpp
   bench_steal.cpp
   bench_timing.cpp
   timing_reference.cpp

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "app/bench_gaps.hpp"
 #include "app/bench_steal.hpp"
 #include "app/bench_timing.hpp"
 #include "app/cli.hpp"
@@ -49,6 +50,19 @@ int steal(const std::vector<std::string>& argv) {
   return 0;
 }
 
+int gaps(const std::vector<std::string>& argv) {
+  cli::Args args(argv, {"--json"}, {"--cpu", "--seconds", "--threshold-us"});
+  GapOptions o;
+  o.cpu = cpu_option(args, 1);
+  if (o.cpu < 0) throw cli::UsageError("--cpu: the probe watches one CPU; expected 0.." +
+                                       std::to_string(std::thread::hardware_concurrency() - 1));
+  o.seconds = args.number_in("--seconds", 2, 0.01, 60);
+  o.threshold_us = args.number_in("--threshold-us", 5, 0.1, 1e6);
+  if (!args.flag("--json")) std::fprintf(stderr, "watching CPU %d for %.1f s ...\n", o.cpu, o.seconds);
+  print(run_gap_probe(o), args.flag("--json"));
+  return 0;
+}
+
 }  // namespace
 
 int cmd_bench(const std::vector<std::string>& argv) {
@@ -56,7 +70,8 @@ int cmd_bench(const std::vector<std::string>& argv) {
   const std::vector<std::string> rest(argv.begin() + (argv.empty() ? 0 : 1), argv.end());
   if (probe == "timing") return timing(rest);
   if (probe == "steal") return steal(rest);
-  throw cli::UsageError("expected a probe name: timing or steal");
+  if (probe == "gaps") return gaps(rest);
+  throw cli::UsageError("expected a probe name: timing, gaps or steal");
 }
 
 }  // namespace gondola::app

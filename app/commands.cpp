@@ -32,9 +32,12 @@ const std::vector<Command>& commands() {
        cmd_check},
       {"bench", "timing probes: `gondola bench timing --rate 13000 --seconds 10 --json`",
        "usage: gondola bench timing [--rate HZ] [--seconds S] [--priority P] [--cpu N] [--spin-us US] [--json]\n"
+       "       gondola bench gaps [--cpu N] [--seconds S] [--threshold-us US] [--json]\n"
        "       gondola bench steal [--cpu N] [--burst-ms B] [--every-ms P] [--seconds S] [--regular] [--json]\n"
        "  timing  runs one empty periodic task on the real-time executor and reports wake-up lateness,\n"
        "          execution time and slips (compare with: cyclictest -m -p 80 -i 77 -D 10)\n"
+       "  gaps    reads the clock in a tight loop on CPU N (default 1) and counts the gaps longer than\n"
+       "          US (default 5): what the machine itself (interrupts, the VM's host) takes from that CPU\n"
        "  steal   takes CPU N (default 1) away as a VM's host does: a SCHED_FIFO 99 thread there spins\n"
        "          B ms (default 3) at a random point of every P ms (default 50; --regular: at its start),\n"
        "          to run a deployment or a soak under a busy host on purpose (needs root)",

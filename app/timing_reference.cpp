@@ -82,6 +82,13 @@ nlohmann::json measure_timing_reference(const DeploymentSpec& spec, const std::s
   } catch (const std::exception& e) {
     j["probe"] = {{"error", std::string("the timing probe gave no result: ") + e.what()}};
   }
+  if (task->cpu >= 0) {
+    try {
+      j["gaps"] = nlohmann::json::parse(
+          run_and_read(gondola_exe + " bench gaps --cpu " + std::to_string(task->cpu) + " --seconds 2 --json"));
+    } catch (const std::exception&) {
+    }
+  }
   before = read_cpu_times();
   const long interval_us = std::lround(1e6 / task->rate.hz());
   std::ostringstream cyclictest;
@@ -120,6 +127,15 @@ std::string compare_with_reference(const nlohmann::json& reference, const nlohma
     out += line;
   } else {
     out += "    cyclictest: " + c.value("error", std::string("?")) + "\n";
+  }
+  if (reference.contains("gaps")) {
+    const auto& g = reference["gaps"];
+    std::snprintf(line, sizeof line,
+                  "    the machine took %.1f %% of CPU %d in gaps (p50 %.0f us, max %.0f us; most often %.1f ms apart), "
+                  "steal or not\n",
+                  g["taken_pct"].get<double>(), g["cpu"].get<int>(), g["gap_us"]["p50"].get<double>(),
+                  g["gap_us"]["max"].get<double>(), g["most_common_spacing_ms"].get<double>());
+    out += line;
   }
   const nlohmann::json* proc = nullptr;
   if (launch_report.contains("processes") && launch_report["processes"].contains(process))

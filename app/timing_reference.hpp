@@ -1,8 +1,9 @@
 #pragma once
 // What this machine gives a bare real-time task in the same minute as a deployment, so that the
 // deployment's own timing can be read against it: the timing probe (`gondola bench timing`, an
-// empty task at the deployment's fastest rate, priority and CPU) and cyclictest (when installed),
-// each with the machine's steal time while it ran.
+// empty task at the deployment's fastest rate, priority and CPU), the gaps the machine itself
+// leaves on that CPU (`gondola bench gaps`) and cyclictest (when installed), each with the
+// machine's steal time while it ran.
 #include <nlohmann/json.hpp>
 
 #include "runtime/deployment.hpp"
