@@ -37,7 +37,8 @@ GondolaPlant::~GondolaPlant() = default;
 void GondolaPlant::on_parameters_changed() {
   model_.constants = constants_from(s_);
   gyro_model_.configure(gyro_config());
-  needs_restart_ = true;  // the right-hand side changed
+  port_angle_ = starboard_angle_ = ActuatorAngle{};  // the geometry may have changed
+  note(Discontinuity::state);  // the right-hand side changed, the contact functions may have
 }
 
 IntegratorStats GondolaPlant::integrator_stats() const { return integrator_ ? integrator_->stats() : IntegratorStats{}; }
@@ -59,9 +60,10 @@ void GondolaPlant::on_start() {
   y_[kTwist] = s_.pivot_twist_initial_deg * kRadPerDeg;
   y_[kPortLength] = y_[kStarboardLength] = geometry.length_mm(s_.el_initial_deg) / 1000.0;
   model_.clamp_lengths(y_.data());
+  port_angle_ = starboard_angle_ = ActuatorAngle{};
   integrator_->prepare(y_);
   begun_ = false;
-  needs_restart_ = true;
+  note(Discontinuity::state);
   t_s_ = 0.0;
   wind_state_nm_ = 0.0;
   balloon_az_rad_ = 0.0;
@@ -71,6 +73,10 @@ void GondolaPlant::on_start() {
   contact_events_ = integrator_failures_ = event_storms_ = 0;
   rw_current_limited_ticks_ = rw_voltage_limited_ticks_ = pivot_limited_ticks_ = 0;
   el_stalled_ticks_ = el_backdrive_ticks_ = 0;
+}
+
+void GondolaPlant::note(Discontinuity what) {
+  if (!pending_ || what == Discontinuity::state) pending_ = what;
 }
 
 HeldInputs GondolaPlant::hold_inputs(const Tick& tick) {
@@ -136,7 +142,7 @@ void GondolaPlant::begin(const Tick& tick) {
   model_.settle_contact(y_.data());
   last_tick_ns_ = tick.time_ns;
   gyro_model_.start(tick.time_ns, y_[kAzimuth], y_[kGondolaRate]);
-  needs_restart_ = true;
+  note(Discontinuity::state);
   begun_ = true;
 }
 
@@ -167,9 +173,9 @@ HeldInputs GondolaPlant::inputs_during_interval(const HeldInputs& now, int64_t i
 void GondolaPlant::use_inputs(const HeldInputs& in) {
   if (!(in == model_.inputs)) {
     model_.inputs = in;
-    needs_restart_ = true;
+    note(Discontinuity::inputs);
   }
-  if (model_.settle_contact(y_.data())) needs_restart_ = true;
+  if (model_.settle_contact(y_.data())) note(Discontinuity::state);
 }
 
 void GondolaPlant::advance(const Tick& tick) {
@@ -183,9 +189,9 @@ void GondolaPlant::advance(const Tick& tick) {
       t_s_ = t_end;
       break;
     }
-    if (needs_restart_) {
-      integrator_->restart(t_s_, y_);
-      needs_restart_ = false;
+    if (pending_) {
+      integrator_->restart(t_s_, y_, *pending_);
+      pending_.reset();
     }
     const StateVector before = y_;
     const double t_before = t_s_;
@@ -198,19 +204,19 @@ void GondolaPlant::advance(const Tick& tick) {
                      integrator_->last_error());
       y_ = before;  // never let a failed step's values reach the sensors
       t_s_ = t_end;
-      needs_restart_ = true;
+      note(Discontinuity::state);
       break;
     }
     ++contact_events_;
     model_.after_root(y_.data());
-    needs_restart_ = true;
+    note(Discontinuity::state);
     if (++handled >= kMaxEventsPerTick) {
       ++event_storms_;
       events().raise(ev_event_storm_, "%d pivot stick/slip events in one tick at t = %.6f s", handled, t_s_);
       break;  // the rest of the interval is integrated at the next tick
     }
   }
-  if (model_.clamp_lengths(y_.data())) needs_restart_ = true;
+  if (model_.clamp_lengths(y_.data())) note(Discontinuity::state);
   use_inputs(now);
 }
 
@@ -227,6 +233,16 @@ void GondolaPlant::on_step(const Tick& tick) {
   balloon_az_rad_ += model_.inputs.balloon_rate_rad_s * (ticks_ == 0 ? 0.0 : tick.dt_s);
   write_outputs(tick);
   ++ticks_;
+}
+
+const GondolaPlant::ActuatorAngle& GondolaPlant::angle_of(ActuatorAngle& cache, double length_m) const {
+  if (length_m != cache.length_m) {
+    const ElevationGeometry& geometry = model_.constants.el.geometry;
+    cache.length_m = length_m;
+    cache.deg = geometry.elevation_deg(length_m * 1000.0);
+    cache.mm_per_deg = geometry.length_per_deg_mm(cache.deg);
+  }
+  return cache;
 }
 
 int32_t GondolaPlant::encoder_counts(double elevation_deg) const {
@@ -272,9 +288,9 @@ void GondolaPlant::write_readouts() {
   pivot_state_msg_.current_a(forces_.pivot.current_a);
   pivot_state.write(pivot_state_msg_);
 
-  const ElevationGeometry& geometry = model_.constants.el.geometry;
-  const double port_deg = geometry.elevation_deg(y_[kPortLength] * 1000.0);
-  const double starboard_deg = geometry.elevation_deg(y_[kStarboardLength] * 1000.0);
+  const ActuatorAngle& port = angle_of(port_angle_, y_[kPortLength]);
+  const ActuatorAngle& starboard = angle_of(starboard_angle_, y_[kStarboardLength]);
+  const double port_deg = port.deg, starboard_deg = starboard.deg;
   const int32_t port_counts = encoder_counts(port_deg), starboard_counts = encoder_counts(starboard_deg);
   encoders_msg_.port_counts(port_counts);
   encoders_msg_.starboard_counts(starboard_counts);
@@ -282,9 +298,8 @@ void GondolaPlant::write_readouts() {
   encoders_msg_.starboard_deg(s_.encoder_zero_deg + starboard_counts * s_.encoder_deg_per_count);
   encoders.write(encoders_msg_);
 
-  const double el_rate_dps =
-      0.5 * (forces_.port.length_rate_m_s * 1000.0 / geometry.length_per_deg_mm(port_deg) +
-             forces_.starboard.length_rate_m_s * 1000.0 / geometry.length_per_deg_mm(starboard_deg));
+  const double el_rate_dps = 0.5 * (forces_.port.length_rate_m_s * 1000.0 / port.mm_per_deg +
+                                    forces_.starboard.length_rate_m_s * 1000.0 / starboard.mm_per_deg);
   double az_deg = std::fmod(y_[kAzimuth] * kDegPerRad, 360.0);
   if (az_deg < 0.0) az_deg += 360.0;
   pointing_msg_.az_deg(az_deg);
@@ -327,17 +342,17 @@ void GondolaPlant::write_truth() {
   t.balloon_az_deg(balloon_az_rad_ * kDegPerRad);
   t.wind_torque_nm(model_.inputs.wind_torque_nm);
 
-  const ElevationGeometry& geometry = model_.constants.el.geometry;
-  const double port_deg = geometry.elevation_deg(y_[kPortLength] * 1000.0);
-  const double starboard_deg = geometry.elevation_deg(y_[kStarboardLength] * 1000.0);
+  const ActuatorAngle& port = angle_of(port_angle_, y_[kPortLength]);
+  const ActuatorAngle& starboard = angle_of(starboard_angle_, y_[kStarboardLength]);
+  const double port_deg = port.deg, starboard_deg = starboard.deg;
   t.el_deg(0.5 * (port_deg + starboard_deg));
   t.el_port_deg(port_deg);
   t.el_starboard_deg(starboard_deg);
   t.el_twist_deg(port_deg - starboard_deg);
   t.el_port_length_mm(y_[kPortLength] * 1000.0);
   t.el_starboard_length_mm(y_[kStarboardLength] * 1000.0);
-  t.el_rate_dps(0.5 * (f.port.length_rate_m_s * 1000.0 / geometry.length_per_deg_mm(port_deg) +
-                       f.starboard.length_rate_m_s * 1000.0 / geometry.length_per_deg_mm(starboard_deg)));
+  t.el_rate_dps(0.5 * (f.port.length_rate_m_s * 1000.0 / port.mm_per_deg +
+                       f.starboard.length_rate_m_s * 1000.0 / starboard.mm_per_deg));
   t.el_brake_released(model_.inputs.el_brake_released);
   t.el_stalled(f.port.stalled || f.starboard.stalled);
   t.el_backdriving(f.port.backdriving || f.starboard.backdriving);
@@ -361,6 +376,7 @@ void GondolaPlant::report(MetricSink& sink) const {
   sink.metric("ticks", static_cast<double>(ticks_));
   sink.metric("integrator_steps", static_cast<double>(st.steps));
   sink.metric("rhs_evaluations", static_cast<double>(st.rhs_evaluations));
+  sink.metric("root_searches", static_cast<double>(st.root_searches));
   sink.metric("contact_events", static_cast<double>(contact_events_));
   sink.metric("contact_event_storms", static_cast<double>(event_storms_));
   sink.metric("integrator_failures", static_cast<double>(integrator_failures_));

@@ -10,6 +10,7 @@
 #include <gondola/msg/sim.h>
 
 #include <memory>
+#include <optional>
 
 #include "runtime/component.hpp"
 #include "sim/gyro_model.hpp"
@@ -87,10 +88,19 @@ class GondolaPlant final : public Component {
   HeldInputs hold_inputs(const Tick& tick);
   HeldInputs inputs_during_interval(const HeldInputs& now, int64_t interval_ns) const;
   void use_inputs(const HeldInputs& in);
+  void note(Discontinuity what);
   void advance(const Tick& tick);
   void write_outputs(const Tick& tick);
   void write_readouts();
   void write_truth();
+  // One actuator's elevation and dl/dtheta from its length: an acos and a sin/cos each, done again
+  // only when the length moved (on most ticks it has not: the steppers run a few frames per step).
+  struct ActuatorAngle {
+    double length_m = -1.0;
+    double deg = 0.0;
+    double mm_per_deg = 0.0;
+  };
+  const ActuatorAngle& angle_of(ActuatorAngle& cache, double length_m) const;
   int32_t encoder_counts(double elevation_deg) const;
   int64_t readout_due_ns(uint64_t n) const;
 
@@ -102,8 +112,9 @@ class GondolaPlant final : public Component {
 
   StateVector y_{};
   PlantForces forces_{};
+  ActuatorAngle port_angle_, starboard_angle_;
   bool begun_ = false;
-  bool needs_restart_ = true;
+  std::optional<Discontinuity> pending_ = Discontinuity::state;  // for the integrator's next advance
   int64_t t0_ns_ = 0;
   int64_t last_tick_ns_ = 0;
   double t_s_ = 0.0;

@@ -71,7 +71,7 @@ class ReferenceIntegrator final : public PlantIntegrator {
     N_VDestroy(y_);
   }
 
-  void restart(double t_s, const StateVector& y) override {
+  void restart(double t_s, const StateVector& y, Discontinuity) override {  // BDF's history is gone either way
     detail::copy_in(y, y_);
     CVodeReInit(mem_, t_s, y_);
   }

@@ -67,6 +67,7 @@ gondola_unit_test(plant_pivot_test SOURCES plant_pivot_test.cpp LIBS gondola_sim
 gondola_unit_test(plant_gyro_test SOURCES plant_gyro_test.cpp LIBS gondola_sim)
 gondola_unit_test(plant_elevation_test SOURCES plant_elevation_test.cpp LIBS gondola_sim)
 gondola_unit_test(plant_reference_test SOURCES plant_reference_test.cpp LIBS gondola_sim)
+gondola_unit_test(plant_fast_integrator_test SOURCES plant_fast_integrator_test.cpp LIBS gondola_sim)
 gondola_unit_test(plant_consistency_test SOURCES plant_consistency_test.cpp LIBS gondola_sim)
 gondola_unit_test(plant_allocation_test SOURCES plant_allocation_test.cpp LIBS gondola_sim)
 gondola_unit_test(scenario_file_test SOURCES scenario_file_test.cpp LIBS gondola_components)
