@@ -6,5 +6,6 @@ gondola_component(gondola_sim SOURCES
   gyro_model.cpp
   plant_model.cpp
   reference_integrator.cpp
+  state_nvector.cpp
   sundials_support.cpp)
 target_link_libraries(gondola_sim PRIVATE SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

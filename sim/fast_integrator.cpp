@@ -20,6 +20,7 @@
 #include <string>
 
 #include "sim/plant_integrator.hpp"
+#include "sim/state_nvector.hpp"
 #include "sim/sundials_support.hpp"
 
 namespace gondola::sim {
@@ -36,12 +37,8 @@ class Stepper {
  public:
   Stepper(SUNContext ctx, detail::Callbacks& callbacks, detail::ErrorText& error, ARKodeButcherTable table,
           int substeps, bool with_roots) {
-    y_ = N_VNew_Serial(kStateSize, ctx);
-    if (!y_) throw std::runtime_error("fast integrator: N_VNew_Serial failed");
-    N_VConst(0.0, y_);
-    // One pass over the 7 states per stage instead of a scale and a sum per term (same sums in
-    // the same order); ARKODE's work vectors are clones of this one and inherit it.
-    if (N_VEnableFusedOps_Serial(y_, SUNTRUE) != 0) throw std::runtime_error("fast integrator: fused vector ops");
+    y_ = make_state_nvector(ctx);  // ARKODE's work vectors are its clones
+    if (!y_) throw std::runtime_error("fast integrator: make_state_nvector failed");
     mem_ = ERKStepCreate(detail::model_rhs, 0.0, y_, ctx);
     if (!mem_) throw std::runtime_error("fast integrator: ERKStepCreate failed");
     check(ERKStepSetTable(mem_, table), "ERKStepSetTable");
