@@ -25,8 +25,9 @@ demo: configure
 test: build
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 900
 
+# Every measurement side by side in one run, written to docs/performance.md (about 4 minutes).
 bench: build
-	@for b in $(BUILD_DIR)/bench/*_bench $(BUILD_DIR)/bench/gondola_bench; do [ -x "$$b" ] && "$$b"; done; true
+	@scripts/performance-report.sh $(BUILD_DIR) docs/performance.md
 
 clean:
 	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log

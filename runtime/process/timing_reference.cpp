@@ -1,7 +1,10 @@
 #include "runtime/process/timing_reference.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
+#include <vector>
 
 #include "runtime/process/report_json.hpp"
 #include "runtime/machine_time.hpp"
@@ -9,6 +12,8 @@
 namespace gondola::process {
 
 namespace {
+
+constexpr int kCyclictestHistogramUs = 2000;  // buckets of 1 us up to this; beyond, overflows
 
 const TaskSpec* find_task(const DeploymentSpec& spec, const std::string& path, const ProcessSpec** process) {
   for (const auto& p : spec.processes)
@@ -36,16 +41,43 @@ double whole_machine_steal_pct(const std::map<std::string, CpuTimes>& before) {
   return it == shares.end() ? 0.0 : it->second.steal_pct;
 }
 
-// "T: 0 ( 1234) P:80 I:77 C: 129870 Min: 1 Act: 3 Avg: 4 Max: 123" -> avg, max (µs).
-bool parse_cyclictest(const std::string& text, double& avg_us, double& max_us) {
-  const auto avg = text.rfind("Avg:"), max = text.rfind("Max:");
-  if (avg == std::string::npos || max == std::string::npos) return false;
-  avg_us = std::stod(text.substr(avg + 4));
-  max_us = std::stod(text.substr(max + 4));
-  return true;
-}
-
 }  // namespace
+
+nlohmann::json parse_cyclictest_histogram(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::vector<std::pair<long, long>> buckets;  // (latency µs, count)
+  long total = 0, overflows = 0;
+  double avg = -1, max = -1;
+  auto value_after = [&line](const char* key, auto& into) {
+    if (line.rfind(key, 0) == 0) into = std::stol(line.substr(std::strlen(key)));
+  };
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      value_after("# Total:", total);
+      value_after("# Histogram Overflows:", overflows);
+      if (line.rfind("# Avg Latencies:", 0) == 0) avg = std::stod(line.substr(16));
+      if (line.rfind("# Max Latencies:", 0) == 0) max = std::stod(line.substr(16));
+      continue;
+    }
+    long us = 0, count = 0;
+    if (std::sscanf(line.c_str(), "%ld %ld", &us, &count) == 2) buckets.emplace_back(us, count);
+  }
+  if (total <= 0 || avg < 0 || max < 0 || buckets.empty()) return nullptr;
+  // The smallest latency with at least q of the samples at or below it (overflows lie above all).
+  auto quantile = [&](double q) -> nlohmann::json {
+    const double needed = q * static_cast<double>(total);
+    long seen = 0;
+    for (const auto& [us, count] : buckets) {
+      seen += count;
+      if (static_cast<double>(seen) >= needed) return us;
+    }
+    return nullptr;  // among the overflows: beyond the histogram
+  };
+  return {{"samples", total}, {"overflows", overflows}, {"avg_us", avg},     {"max_us", max},
+          {"p50_us", quantile(0.5)}, {"p99_us", quantile(0.99)}, {"p999_us", quantile(0.999)}};
+}
 
 std::string fastest_realtime_task(const DeploymentSpec& spec, const std::string& host) {
   std::string best;
@@ -92,14 +124,14 @@ nlohmann::json measure_timing_reference(const DeploymentSpec& spec, const std::s
   before = read_cpu_times();
   const long interval_us = std::lround(1e6 / task->rate.hz());
   std::ostringstream cyclictest;
-  cyclictest << "cyclictest -m -q -p " << task->priority << " -i " << interval_us << " -D " << seconds;
+  cyclictest << "cyclictest -m -q -h " << kCyclictestHistogramUs << " -p " << task->priority << " -i " << interval_us
+             << " -D " << seconds;
   if (task->cpu >= 0) cyclictest << " -a " << task->cpu;
-  double avg = 0, max = 0;
-  if (parse_cyclictest(run_and_read(cyclictest.str()), avg, max)) {
-    j["cyclictest"] = {{"command", cyclictest.str()},
-                       {"avg_us", avg},
-                       {"max_us", max},
-                       {"steal_pct", whole_machine_steal_pct(before)}};
+  nlohmann::json c = parse_cyclictest_histogram(run_and_read(cyclictest.str()));
+  if (c.is_object()) {
+    c["command"] = cyclictest.str();
+    c["steal_pct"] = whole_machine_steal_pct(before);
+    j["cyclictest"] = c;
   } else {
     j["cyclictest"] = {{"error", "cyclictest did not run (Debian package rt-tests; needs root for -p)"}};
   }
@@ -121,9 +153,11 @@ std::string compare_with_reference(const nlohmann::json& reference, const nlohma
   }
   const auto& c = reference["cyclictest"];
   if (c.contains("avg_us")) {
-    std::snprintf(line, sizeof line, "    cyclictest (%4.0f s before)  lateness avg %.0f us, max %.0f us  steal %.2f %%\n",
-                  reference["seconds"].get<double>(), c["avg_us"].get<double>(), c["max_us"].get<double>(),
-                  c["steal_pct"].get<double>());
+    const double p99 = c["p99_us"].is_number() ? c["p99_us"].get<double>() : NAN;
+    std::snprintf(line, sizeof line,
+                  "    cyclictest (%4.0f s before)                 lateness p99 %6.1f us  steal %.2f %%  (avg %.0f, max %.0f us)\n",
+                  reference["seconds"].get<double>(), p99, c["steal_pct"].get<double>(), c["avg_us"].get<double>(),
+                  c["max_us"].get<double>());
     out += line;
   } else {
     out += "    cyclictest: " + c.value("error", std::string("?")) + "\n";

@@ -17,6 +17,10 @@ std::string fastest_realtime_task(const DeploymentSpec& spec, const std::string&
 nlohmann::json measure_timing_reference(const DeploymentSpec& spec, const std::string& task_path, double seconds,
                                         const std::string& gondola_exe);
 
+// cyclictest's `-q -h N` output -> samples, overflows, avg_us, max_us and p50/p99/p999_us from its
+// 1 us histogram (a quantile among the overflows is null); null if the text is not such output.
+nlohmann::json parse_cyclictest_histogram(const std::string& text);
+
 // The lines comparing a launched deployment's task with the reference, for the launch summary.
 std::string compare_with_reference(const nlohmann::json& reference, const nlohmann::json& launch_report);
 
