@@ -64,7 +64,7 @@ const std::vector<Command>& commands() {
        "  --domain N     DDS domain (default: $GONDOLA_DOMAIN, else 0)\n"
        "  --discovery S  how long echo and hz wait for the topic to appear (default 5)\n"
        "  examples: gondola topic list --domain 17\n"
-       "            gondola topic echo tlm/filter.out --domain 17 --count 3\n"
+       "            gondola topic echo tlm/filter/out --domain 17 --count 3\n"
        "            gondola topic hz source.out --domain 17 --seconds 5",
        cmd_topic},
       {"cmd", "a ground command and its acknowledgement: `gondola cmd mode stop --to modes`",

@@ -11,6 +11,7 @@
 #include "runtime/deployment.hpp"
 #include "runtime/registry.hpp"
 #include "runtime/task.hpp"
+#include "runtime/topic_names.hpp"
 
 namespace gondola {
 
@@ -24,7 +25,7 @@ struct RemoteEndpoint {
   const ConnectionSpec* connection;
   PortBase* local_port;  // the output (outgoing) or the input (incoming) on this side
   bool outgoing;
-  std::string topic() const { return connection->from.str(); }  // a topic is named after its output port
+  std::string topic() const { return port_topic(connection->from.component, connection->from.port); }
 };
 
 // Every check that needs the component types: unknown type, port or parameter (with the nearest

@@ -1,11 +1,13 @@
 #include "runtime/deployment.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
 
 #include "runtime/deployment_schema.hpp"
+#include "runtime/topic_names.hpp"
 #include "runtime/xml_reader.hpp"
 
 namespace gondola {
@@ -138,11 +140,16 @@ void check_unique_names(Parser& p, DeploymentSpec& d) {
       if (auto [it, fresh] = tasks.emplace(t.name, t.where); !fresh)
         p.problems().push_back({t.where, "duplicate task name '" + t.name + "' in process '" + proc.name +
                                              "' (first at line " + std::to_string(it->second.line) + ")"});
-      for (const auto& c : t.components)
+      for (const auto& c : t.components) {
+        if (std::find(kReservedTopicRoots.begin(), kReservedTopicRoots.end(), c.name) != kReservedTopicRoots.end())
+          p.problems().push_back({c.where, "component name '" + c.name +
+                                               "' is reserved: DDS topics gondola/..., tlm/... and cmd/... are the "
+                                               "system's own (runtime/topic_names.hpp); choose another name"});
         if (auto [it, fresh] = components.emplace(c.name, c.where); !fresh)
           p.problems().push_back({c.where, "component '" + c.name + "' is declared twice (first at line " +
                                                std::to_string(it->second.line) +
                                                "); a component runs in exactly one task"});
+      }
     }
   }
 }

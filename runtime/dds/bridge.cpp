@@ -17,6 +17,7 @@
 
 #include "runtime/clock.hpp"
 #include "runtime/fixed_text.hpp"
+#include "runtime/topic_names.hpp"
 
 namespace gondola::dds {
 
@@ -100,7 +101,7 @@ Bridge::Bridge(Assembly& assembly, BridgeOptions options)
   for (const TelemetrySpec& t : assembly.spec().telemetry) {
     Component* c = assembly.component(t.port.component);
     if (!c) continue;
-    add_outbound(static_cast<OutputBase&>(*c->find_port(t.port.port)), "tlm/" + t.port.str(),
+    add_outbound(static_cast<OutputBase&>(*c->find_port(t.port.port)), telemetry_topic(t.port.component, t.port.port),
                  static_cast<int64_t>(1e9 / t.rate_hz));
   }
   // Ground commands and their acknowledgements.
@@ -108,9 +109,9 @@ Bridge::Bridge(Assembly& assembly, BridgeOptions options)
   // sample (acknowledgements, commands) is published for the ground under its own name.
   for (Component* c : assembly.components()) {
     for (InputBase* in : c->inputs())
-      if (in->kind() == InputKind::Queued) add_inbound(*in, "cmd/" + in->full_name(), true);
+      if (in->kind() == InputKind::Queued) add_inbound(*in, command_topic(c->name(), in->name()), true);
     for (OutputBase* out : c->outputs())
-      if (out->delivery() == Delivery::every) add_outbound(*out, out->full_name(), 0);
+      if (out->delivery() == Delivery::every) add_outbound(*out, port_topic(c->name(), out->name()), 0);
   }
   heartbeat_ = participant_.writer("gondola/heartbeat", glue_for(type_name_of<msg::Heartbeat>(), "heartbeat"), false);
   timing_ = participant_.writer("gondola/timing", glue_for(type_name_of<msg::TaskTiming>(), "timing"), false);

@@ -10,8 +10,8 @@
 //    interrupt, which on a VM is an exit to the host, and measured here it cost the 13 kHz task
 //    its CPU (steal) and 3-5x the slips. What such a task hands over is polled every millisecond.
 //  - each connection to another process: a topic named after its output port ("plant.gyro");
-//  - each <telemetry> tap: "tlm/<component>.<port>", decimated to its rate;
-//  - each command queue (QueuedInput): "cmd/<component>.<port>", for the ground;
+//  - each <telemetry> tap: "tlm/<component>/<port>", decimated to its rate;
+//  - each command queue (QueuedInput): "cmd/<component>/<port>", for the ground;
 //  - each output that delivers every sample (Delivery::every: acknowledgements, commands):
 //    "<component>.<port>" (reliable), so a commander sees the answer;
 //  - health: "gondola/heartbeat" and "gondola/timing" at 1 Hz, "gondola/events";

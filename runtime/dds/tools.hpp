@@ -77,7 +77,7 @@ class Commander {
   Commander& operator=(const Commander&) = delete;
 
   // Any command a component takes on a command queue (a QueuedInput whose type has a header and a
-  // command_id): to "cmd/<component>.<port>", acknowledged on "<component>.ack" with a CommandAck.
+  // command_id): to "cmd/<component>/<port>", acknowledged on "<component>/ack" with a CommandAck.
   template <class Cmd>
   CommandOutcome send(const std::string& component, const std::string& port, Cmd command, double timeout_s) {
     return send_command(component, port, type_name_of<Cmd>(), &command, stamp_of<Cmd>, timeout_s);

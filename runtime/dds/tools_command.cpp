@@ -16,6 +16,7 @@
 #include "runtime/dds/glue.hpp"
 #include "runtime/dds/tools.hpp"
 #include "runtime/fixed_text.hpp"
+#include "runtime/topic_names.hpp"
 
 namespace gondola::dds {
 
@@ -72,23 +73,11 @@ bool await_ack(fdds::DataReader* acks, uint32_t id, int64_t deadline_ns, Ack& ac
   }
 }
 
-// The component names the topics seen mention ("cmd/modes.command", "tlm/az.telemetry",
-// "modes.ack"): what a mistyped --to is compared with.
-// The component a topic belongs to: "az" for az.telemetry, tlm/az.telemetry and cmd/az.command;
-// empty for the system's own gondola/... topics.
-std::string component_of(const std::string& topic) {
-  if (topic.rfind("gondola/", 0) == 0) return {};
-  std::string n = topic;
-  if (auto slash = n.find('/'); slash != std::string::npos) n = n.substr(slash + 1);
-  const auto dot = n.find('.');
-  return dot == std::string::npos ? std::string{} : n.substr(0, dot);
-}
-
 // The processes holding `component`: those writing its topics, or reading its command topics.
 std::set<std::string> owners_of(const std::vector<TopicInfo>& topics, const std::string& component) {
   std::set<std::string> owners;
   for (const auto& t : topics) {
-    if (component_of(t.name) != component) continue;
+    if (component_of_topic(t.name) != component) continue;
     for (const auto& e : t.name.rfind("cmd/", 0) == 0 ? t.readers : t.writers) owners.insert(e.participant);
   }
   return owners;
@@ -103,7 +92,7 @@ bool any_of_in(const std::vector<EndpointInfo>& endpoints, const std::set<std::s
 std::string components_seen(const std::vector<TopicInfo>& topics) {
   std::set<std::string> names;
   for (const auto& t : topics)
-    if (auto n = component_of(t.name); !n.empty()) names.insert(n);
+    if (auto n = component_of_topic(t.name); !n.empty()) names.insert(n);
   std::string out;
   for (const auto& n : names) {
     if (!out.empty()) out += ", ";
@@ -180,8 +169,8 @@ struct Commander::Impl {
   CommandOutcome request(const std::string& component, const std::string& port, const std::string& type_name,
                          void* command, Commander::Stamp stamp, double timeout_s) {
     const int64_t deadline = monotonic_ns() + seconds_ns(timeout_s);
-    const std::string cmd_topic = "cmd/" + component + "." + port;
-    const std::string ack_topic = component + ".ack";
+    const std::string cmd_topic = command_topic(component, port);
+    const std::string ack_topic = port_topic(component, "ack");
     fdds::DataWriter* writer = this->writer(cmd_topic, type_name);
     CommandOutcome out;
     out.command_id = fresh_command_id();

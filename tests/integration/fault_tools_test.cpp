@@ -123,8 +123,8 @@ class FaultTools : public ::testing::Test {
       _exit(127);
     }
     acs_ = new dds::Participant(kDomain, "test-acs", "");
-    rw_state_ = acs_->writer("plant.rw_state", *dds::find_glue(type_name_of<msg::RwState>()), false);
-    az_loop_ = acs_->writer("az.telemetry", *dds::find_glue(type_name_of<msg::AzLoopTelemetry>()), false);
+    rw_state_ = acs_->writer("plant/rw_state", *dds::find_glue(type_name_of<msg::RwState>()), false);
+    az_loop_ = acs_->writer("az/telemetry", *dds::find_glue(type_name_of<msg::AzLoopTelemetry>()), false);
     acs_thread_ = new std::thread([] {
       msg::RwState rw;
       msg::AzLoopTelemetry az;

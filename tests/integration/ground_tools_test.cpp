@@ -61,7 +61,7 @@ class GroundTools : public ::testing::Test {
       _exit(127);
     }
     plant_ = new dds::Participant(kDomain, "test-plant", "");
-    pointing_ = plant_->writer("plant.pointing", *dds::find_glue(type_name_of<msg::PointingSolution>()), false);
+    pointing_ = plant_->writer("plant/pointing", *dds::find_glue(type_name_of<msg::PointingSolution>()), false);
     pointing_thread_ = new std::thread([] {
       msg::PointingSolution p;
       p.az_deg(10.0);
@@ -106,11 +106,11 @@ class GroundTools : public ::testing::Test {
 TEST_F(GroundTools, TopicListShowsTheProcessesTopics) {
   const Result r = gondola("topic list --seconds 3" + kDomainArg);
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("cmd/modes.command"));
+  EXPECT_THAT(r.out, HasSubstr("cmd/modes/command"));
   EXPECT_THAT(r.out, HasSubstr("gondola::msg::ModeCommand"));
-  EXPECT_THAT(r.out, HasSubstr("modes.ack"));
+  EXPECT_THAT(r.out, HasSubstr("modes/ack"));
   EXPECT_THAT(r.out, HasSubstr("gondola/heartbeat"));
-  EXPECT_THAT(r.out, HasSubstr("tlm/modes.az_rate_request"));
+  EXPECT_THAT(r.out, HasSubstr("tlm/modes/az_rate_request"));
   EXPECT_THAT(r.out, HasSubstr("pcm"));
   EXPECT_THAT(r.out, HasSubstr("test-plant"));
 }
@@ -128,12 +128,12 @@ TEST_F(GroundTools, EchoOfAMissingTopicNamesTheNearest) {
   const Result r = gondola("topic echo modes.akc --discovery 4 --count 1" + kDomainArg);
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.out, HasSubstr("no topic modes.akc"));
-  EXPECT_THAT(r.out, HasSubstr("nearest first:\n  modes.ack"));
+  EXPECT_THAT(r.out, HasSubstr("nearest first:\n  modes/ack"));
 }
 
 TEST_F(GroundTools, HzMeasuresTheDecimatedTelemetryTap) {
   // 120 Hz decimated to at most 40 Hz: every third frame. Renumbered by the tap, so no gaps.
-  const Result r = gondola("topic hz tlm/modes.az_rate_request --seconds 3" + kDomainArg);
+  const Result r = gondola("topic hz tlm/modes/az_rate_request --seconds 3" + kDomainArg);
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("last 1 s: rate"));
   const auto total = r.out.find("total: rate ");

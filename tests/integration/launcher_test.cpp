@@ -224,9 +224,9 @@ TEST(Launcher, TwoLaunchesOnDifferentDomainsDoNotInterfere) {
     ASSERT_TRUE(r.is_object());
     uint64_t sent = 0, received = 0;
     for (const auto& t : r["processes"]["fast"]["report"]["dds"])
-      if (t["topic"] == "source.out") sent = t["samples"];
+      if (t["topic"] == "source/out") sent = t["samples"];
     for (const auto& t : r["processes"]["frame"]["report"]["dds"])
-      if (t["topic"] == "source.out") received = t["samples"];
+      if (t["topic"] == "source/out") received = t["samples"];
     EXPECT_GT(received, 0u);
     // One writer's worth: had the other launch's source been seen too, about twice as many.
     EXPECT_LE(received, sent) << l->out;

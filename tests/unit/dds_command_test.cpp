@@ -34,7 +34,7 @@ constexpr int kDomain = 184;
 constexpr double kTimeoutS = 10.0;  // generous for a loaded machine; an accepted command answers in ms
 
 // The flight computer's process alone; the plant process is named so that its pointing output
-// becomes the topic "plant.pointing", which this test writes instead of running the plant.
+// becomes the topic "plant/pointing", which this test writes instead of running the plant.
 const char* kDeployment = R"(<deployment name="ground-test" domain="184">
   <process name="pcm">
     <task name="frame" rate_hz="120">
@@ -84,7 +84,7 @@ class RunningPcm : public ::testing::Test {
     bridge_->start();
 
     pointing_participant_ = std::make_unique<Participant>(kDomain, "test-plant", "");
-    pointing_ = pointing_participant_->writer("plant.pointing", *find_glue(type_name_of<msg::PointingSolution>()), false);
+    pointing_ = pointing_participant_->writer("plant/pointing", *find_glue(type_name_of<msg::PointingSolution>()), false);
     pointing_thread_ = std::thread([this] {
       msg::PointingSolution p;
       p.az_deg(10.0);
@@ -108,7 +108,7 @@ class RunningPcm : public ::testing::Test {
   // Pointing samples the bridge has handed to modes.pointing (before any later command).
   uint64_t pointing_received() const {
     for (const auto& s : bridge_->stats())
-      if (s.topic == "plant.pointing") return s.samples;
+      if (s.topic == "plant/pointing") return s.samples;
     return 0;
   }
   modes::ObservingModes& modes() { return *dynamic_cast<modes::ObservingModes*>(assembly_->component("modes")); }
@@ -179,7 +179,7 @@ TEST_F(RunningPcm, ACommandToAComponentNobodyRunsTimesOutNamingTheComponentsSeen
   Commander commander(kDomain);
   const CommandOutcome lost = commander.send("mdoes", "command", mode_command(0), 2.0);
   EXPECT_EQ(lost.status, Status::timeout);
-  EXPECT_THAT(lost.reason, HasSubstr("cmd/mdoes.command"));
+  EXPECT_THAT(lost.reason, HasSubstr("cmd/mdoes/command"));
   EXPECT_THAT(lost.reason, HasSubstr("modes"));
 
   const CommandOutcome unowned = commander.set_parameter("mdoes", "max_accel_dps2", "0.9", 2.0);

@@ -89,8 +89,8 @@ class FaultOnDds : public ::testing::Test {
     bridge_->start();
 
     acs_ = std::make_unique<Participant>(kDomain, "test-acs", "");
-    rw_state_ = acs_->writer("plant.rw_state", *find_glue(type_name_of<msg::RwState>()), false);
-    az_loop_ = acs_->writer("az.telemetry", *find_glue(type_name_of<msg::AzLoopTelemetry>()), false);
+    rw_state_ = acs_->writer("plant/rw_state", *find_glue(type_name_of<msg::RwState>()), false);
+    az_loop_ = acs_->writer("az/telemetry", *find_glue(type_name_of<msg::AzLoopTelemetry>()), false);
     acs_thread_ = std::thread([this] {
       msg::RwState rw;
       msg::AzLoopTelemetry az;
@@ -143,7 +143,7 @@ TEST_F(FaultOnDds, AFaultShowsAsAKeyedFatalEventAndOnTheHeartbeatAndResumeBrings
   TopicSubscription events(kDomain, "gondola/events", kTimeoutS);
   TopicSubscription heartbeat(kDomain, "gondola/heartbeat", kTimeoutS);
   TopicSubscription timing(kDomain, "gondola/timing", kTimeoutS);
-  TopicSubscription command(kDomain, "tlm/pivot.pivot_command", kTimeoutS);
+  TopicSubscription command(kDomain, "tlm/pivot/pivot_command", kTimeoutS);
   // Running on sane inputs first: g_1 * 1 deg/s = 10000 counts.
   const json running = next_where(command, [](const json& j) { return j.value("dac_counts", -1) == 10000; }, kTimeoutS);
   ASSERT_FALSE(running.is_null()) << "the pivot never commanded 10000 counts from 1 deg/s";

@@ -299,13 +299,13 @@ class GyroWriter {
 };
 
 TEST(TopicTools, DiscoveryListsATopicWithItsTypeAndWriter) {
-  GyroWriter w(180, "test.gyro", false);
+  GyroWriter w(180, "test/gyro", false);
   std::optional<TopicInfo> seen;
   // The writer's participant has no reader, so discovery runs its full 3 s (a gondola process
   // would let it stop early); on a loaded machine a second look is allowed before failing.
   for (int attempt = 0; attempt < 3 && !seen; ++attempt) {
     for (const auto& t : discover_topics(180, 3.0))
-      if (t.name == "test.gyro") seen = t;
+      if (t.name == "test/gyro") seen = t;
   }
   ASSERT_TRUE(seen) << "test.gyro was not discovered";
   EXPECT_EQ(seen->type, "gondola::msg::GyroSample");
@@ -316,8 +316,8 @@ TEST(TopicTools, DiscoveryListsATopicWithItsTypeAndWriter) {
 }
 
 TEST(TopicTools, EchoPrintsTheFieldsOfAGyroSample) {
-  GyroWriter w(181, "test.gyro", false);
-  TopicSubscription sub(181, "test.gyro", kDiscoveryS);
+  GyroWriter w(181, "test/gyro", false);
+  TopicSubscription sub(181, "test/gyro", kDiscoveryS);
   EXPECT_EQ(sub.type_name(), "gondola::msg::GyroSample");
   EXPECT_FALSE(sub.reliable());
   ASSERT_TRUE(w.wait_matched(kDiscoveryS));
@@ -336,8 +336,8 @@ TEST(TopicTools, EchoPrintsTheFieldsOfAGyroSample) {
 
 TEST(TopicTools, HzMeasuresA100HzWriterAndCountsADeliberateGap) {
   // Reliable, so the only gap is the one the writer makes: seq 51..60 are never written.
-  GyroWriter w(182, "test.gyro", true);
-  TopicSubscription sub(182, "test.gyro", kDiscoveryS);
+  GyroWriter w(182, "test/gyro", true);
+  TopicSubscription sub(182, "test/gyro", kDiscoveryS);
   EXPECT_TRUE(sub.reliable());
   ASSERT_TRUE(w.wait_matched(kDiscoveryS));
   const uint64_t samples = 150;
@@ -360,18 +360,18 @@ TEST(TopicTools, HzMeasuresA100HzWriterAndCountsADeliberateGap) {
 }
 
 TEST(TopicTools, AMissingTopicNamesTheTopicsSeenNearestFirst) {
-  GyroWriter a(183, "plant.gyro", false), b(183, "modes.status", false);
+  GyroWriter a(183, "plant/gyro", false), b(183, "modes/status", false);
   // Wait until both are visible, so the error has something to list.
   ListeningParticipant probe(183, "probe");
   ASSERT_TRUE(poll_until([&] { return probe.catalog.topics().size() >= 2; }, monotonic_ns() + 10'000'000'000));
   try {
-    TopicSubscription sub(183, "plant.gryo", 1.0);
+    TopicSubscription sub(183, "plant/gryo", 1.0);
     FAIL() << "expected TopicNotFound";
   } catch (const TopicNotFound& e) {
     ASSERT_GE(e.seen.size(), 2u);
-    EXPECT_EQ(e.seen[0], "plant.gyro");
-    EXPECT_THAT(e.what(), HasSubstr("no topic plant.gryo on domain 183"));
-    EXPECT_THAT(e.what(), HasSubstr("modes.status"));
+    EXPECT_EQ(e.seen[0], "plant/gyro");
+    EXPECT_THAT(e.what(), HasSubstr("no topic plant/gryo on domain 183"));
+    EXPECT_THAT(e.what(), HasSubstr("modes/status"));
   }
 }
 
