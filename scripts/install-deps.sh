@@ -12,6 +12,7 @@ packages=(
   libxml2-dev libxml2-utils libtinyxml2-dev nlohmann-json3-dev
   libcairo2-dev libgetdata-dev
   iproute2 procps rt-tests
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()
