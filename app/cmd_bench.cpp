@@ -1,8 +1,13 @@
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <thread>
 
 #include "runtime/process/bench_gaps.hpp"
+#include "runtime/process/bench_latency.hpp"
+#include "runtime/process/bench_latency_peer.hpp"
 #include "runtime/process/bench_steal.hpp"
 #include "runtime/process/bench_timing.hpp"
 #include "app/cli.hpp"
@@ -70,6 +75,68 @@ int gaps(const std::vector<std::string>& argv) {
   return 0;
 }
 
+// What both `latency` and its peers accept, checked alike.
+struct LatencyCommon {
+  double rate_hz, seconds;
+  int domain;
+  std::string qos_file;
+};
+
+LatencyCommon latency_common(const cli::Args& args) {
+  LatencyCommon c;
+  c.rate_hz = args.number_in("--rate", 13000, 1, 100000);  // 100 kHz: the deployment schema's ceiling
+  c.seconds = args.number_in("--seconds", 10, 0.1, 3600);
+  // A domain of its own per run by default, so that two benches side by side never meet.
+  c.domain = static_cast<int>(args.integer_in("--domain", 100 + getpid() % 80, 0, 232));
+  c.qos_file = args.get_or("--qos", "deploy/qos.xml");
+  if (!std::ifstream(c.qos_file))
+    throw cli::UsageError("--qos " + c.qos_file +
+                          ": cannot be read (the Fast DDS profiles both paths use; run from the source tree's top "
+                          "directory, or give --qos PATH/deploy/qos.xml)");
+  return c;
+}
+
+int latency(const std::vector<std::string>& argv) {
+  cli::Args args(argv, {"--json", "--pinned"}, {"--rate", "--seconds", "--domain", "--qos", "--cpu"});
+  if (!args.positional().empty()) throw cli::UsageError("unexpected argument '" + args.positional().front() + "'");
+  const LatencyCommon c = latency_common(args);
+  process::LatencyBenchOptions o;
+  o.rate_hz = c.rate_hz;
+  o.seconds = c.seconds;
+  o.domain = c.domain;
+  o.qos_file = c.qos_file;
+  o.gondola_exe = "/proc/self/exe";
+  if (args.get("--cpu") && !args.flag("--pinned")) throw cli::UsageError("--cpu is the pinned path's CPU: add --pinned");
+  if (args.flag("--pinned")) {
+    const long cpus = static_cast<long>(std::thread::hardware_concurrency());
+    if (cpus < 2) throw cli::UsageError("--pinned: a CPU of its own for the source needs a second CPU; this machine has one");
+    o.pinned_cpu = static_cast<int>(args.integer_in("--cpu", cpus - 1, 0, cpus - 1));
+  }
+  std::fprintf(stderr, "latency bench: %.0f Hz, %.1f s for each of %d paths, DDS domain %d ...\n", o.rate_hz, o.seconds,
+               o.pinned_cpu >= 0 ? 3 : 2, o.domain);
+  const nlohmann::json report = process::run_latency_bench(o);
+  std::fprintf(stderr, "%s", process::latency_summary(report).c_str());
+  print(report, args.flag("--json"));
+  return 0;
+}
+
+// Hidden: one side of `latency`, started by it (bench_latency_peer.hpp); its JSON on stdout.
+int latency_peer(const std::vector<std::string>& argv) {
+  cli::Args args(argv, {}, {"--rate", "--seconds", "--domain", "--qos", "--cpu"});
+  const auto role = args.positional().size() == 1 ? process::latency_role(args.positional()[0]) : std::nullopt;
+  if (!role) throw cli::UsageError("latency-peer is started by `gondola bench latency`: expected one role, source, sink, ping or pong");
+  const LatencyCommon c = latency_common(args);
+  process::LatencyPeerOptions o;
+  o.role = *role;
+  o.rate_hz = c.rate_hz;
+  o.seconds = c.seconds;
+  o.domain = c.domain;
+  o.qos_file = c.qos_file;
+  o.cpu = cpu_option(args, -1);
+  std::printf("%s\n", process::run_latency_peer(o).dump().c_str());
+  return 0;
+}
+
 }  // namespace
 
 int cmd_bench(const std::vector<std::string>& argv) {
@@ -78,7 +145,9 @@ int cmd_bench(const std::vector<std::string>& argv) {
   if (probe == "timing") return timing(rest);
   if (probe == "steal") return steal(rest);
   if (probe == "gaps") return gaps(rest);
-  throw cli::UsageError("expected a probe name: timing, gaps or steal");
+  if (probe == "latency") return latency(rest);
+  if (probe == "latency-peer") return latency_peer(rest);
+  throw cli::UsageError("expected a probe name: timing, gaps, steal or latency");
 }
 
 }  // namespace gondola::app

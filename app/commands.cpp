@@ -39,17 +39,25 @@ const std::vector<Command>& commands() {
        "              (<!-- parameters of TYPE: ... -->); with --check, change nothing and exit 1 if\n"
        "              a table differs from the code or a type has no table",
        cmd_describe},
-      {"bench", "timing probes: `gondola bench timing --rate 13000 --seconds 10 --json`",
+      {"bench", "timing probes: `gondola bench timing --rate 13000 --seconds 10 --json`, `gondola bench latency`",
        "usage: gondola bench timing [--rate HZ] [--seconds S] [--priority P] [--cpu N] [--spin-us US] [--json]\n"
        "       gondola bench gaps [--cpu N] [--seconds S] [--threshold-us US] [--json]\n"
        "       gondola bench steal [--cpu N] [--burst-ms B] [--every-ms P] [--seconds S] [--regular] [--json]\n"
+       "       gondola bench latency [--rate HZ] [--seconds S] [--pinned [--cpu N]] [--domain N] [--qos FILE] [--json]\n"
        "  timing  runs one empty periodic task on the real-time executor and reports wake-up lateness,\n"
        "          execution time and slips (compare with: cyclictest -m -p 80 -i 77 -D 10)\n"
        "  gaps    reads the clock in a tight loop on CPU N (default 1) and counts the gaps longer than\n"
        "          US (default 5): what the machine itself (interrupts, the VM's host) takes from that CPU\n"
        "  steal   takes CPU N (default 1) away as a VM's host does: a SCHED_FIFO 99 thread there spins\n"
        "          B ms (default 3) at a random point of every P ms (default 50; --regular: at its start),\n"
-       "          to run a deployment or a soak under a busy host on purpose (needs root)",
+       "          to run a deployment or a soak under a busy host on purpose (needs root)\n"
+       "  latency one-way latency between two processes: a component's output port at HZ (default 13000)\n"
+       "          through gondola's DDS bridges to another process's input port, then a raw Fast DDS\n"
+       "          ping-pong (half the round trip) with the same type and QoS; S s each (default 10).\n"
+       "          p50/p99/max, samples sent/received/lost (from sequence numbers), the ratio gondola/raw\n"
+       "          at p50; a summary on stderr. --pinned: also with the source's task pinned to CPU N\n"
+       "          (default the last), its port polled every 1 ms. --domain: default one per run (100..179);\n"
+       "          --qos: default deploy/qos.xml",
        cmd_bench},
       {"topic", "a running deployment's topics: `gondola topic list | echo TOPIC | hz TOPIC`",
        "usage: gondola topic list [--domain N] [--seconds S] [--verbose]\n"

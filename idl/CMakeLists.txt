@@ -1,5 +1,5 @@
 # Message types: fastddsgen turns every .idl here into C++ in the build tree (one call, one JVM start).
-set(GONDOLA_IDL_FILES header azimuth pivot elevation modes sky system sim closed_loop hwp)
+set(GONDOLA_IDL_FILES header azimuth pivot elevation modes sky system sim closed_loop hwp bench)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gondola/msg)
 file(MAKE_DIRECTORY ${gen_dir})
 

@@ -16,6 +16,7 @@
 #include <gondola/msg/system.h>
 
 #include "runtime/clock.hpp"
+#include "runtime/dds/matched.hpp"
 #include "runtime/fixed_text.hpp"
 
 namespace gondola::dds {
@@ -203,8 +204,8 @@ void Bridge::add_outbound(OutputBase& port, const std::string& topic, int64_t mi
     if (o.glue->topic() == topic) return;
   const TypeGlue& g = glue_for(port.type_name(), port.full_name());
   const bool reliable = port.delivery() == Delivery::every;
-  out_.push_back(OutEndpoint{
-      g.outbound(port, participant_.writer(topic, g, reliable), topic, min_interval_ns, bell_for(port)), &g, reliable});
+  fdds::DataWriter* writer = participant_.writer(topic, g, reliable);
+  out_.push_back(OutEndpoint{g.outbound(port, writer, topic, min_interval_ns, bell_for(port)), &g, reliable, writer});
 }
 
 Doorbell* Bridge::bell_for(const OutputBase& port) {
@@ -224,6 +225,25 @@ void Bridge::add_inbound(InputBase& port, const std::string& topic, bool externa
   const bool reliable = port.kind() == InputKind::Queued;
   in_.push_back(InEndpoint{g.inbound(participant_.reader(topic, g, reliable), topic), &g, reliable});
   in_.back().glue->feed(port, external);
+}
+
+void Bridge::observe_inbound(const std::string& topic, const std::string& type_name,
+                             std::function<void(const void*)> observer) {
+  for (auto& i : in_)
+    if (i.glue->topic() == topic) {
+      if (i.type->type_name != type_name)
+        throw std::invalid_argument("bridge: topic " + topic + " carries " + i.type->type_name + ", not " + type_name);
+      return i.glue->observe(std::move(observer));
+    }
+  throw std::invalid_argument("bridge: this process reads no topic " + topic);
+}
+
+int Bridge::matched(const std::string& topic) const {
+  for (const auto& o : out_)
+    if (o.glue->topic() == topic) return static_cast<int>(matched_readers(o.writer));
+  for (const auto& i : in_)
+    if (i.glue->topic() == topic) return static_cast<int>(matched_writers(i.glue->reader()));
+  return 0;
 }
 
 void Bridge::start() {

@@ -32,6 +32,7 @@
 #include "runtime/dds/glue.hpp"
 #include "runtime/dds/participant.hpp"
 #include "runtime/events.hpp"
+#include "runtime/type_name.hpp"
 
 namespace eprosima::fastdds::dds {
 class Condition;
@@ -95,12 +96,24 @@ class Bridge {
   uint64_t parameter_commands() const { return parameter_commands_.load(); }
   // With watch_health: the latest view of every process (thread-safe copy).
   HealthView health() const;
+  // How many remote endpoints match this bridge's endpoint of `topic` (the readers of a topic it
+  // writes, the writers of one it reads); 0 for a topic it does not carry. Any thread.
+  int matched(const std::string& topic) const;
+  // A bench timing ports across processes (`gondola bench latency`): `observer` gets each sample of
+  // `topic` on the dds-in thread right after the bridge handed it to its ports. Before start();
+  // throws std::invalid_argument unless this bridge reads `topic` as type T.
+  template <class T>
+  void observe_inbound(const std::string& topic, std::function<void(const T&)> observer) {
+    observe_inbound(topic, type_name_of<T>(),
+                    [o = std::move(observer)](const void* msg) { o(*static_cast<const T*>(msg)); });
+  }
 
  private:
   struct OutEndpoint {
     std::unique_ptr<Outbound> glue;
     const TypeGlue* type;
     bool reliable;
+    fdds::DataWriter* writer;
   };
   struct InEndpoint {
     std::unique_ptr<Inbound> glue;
@@ -110,6 +123,8 @@ class Bridge {
   void add_outbound(OutputBase& port, const std::string& topic, int64_t min_interval_ns);
   Doorbell* bell_for(const OutputBase& port);
   void add_inbound(InputBase& port, const std::string& topic, bool external);
+  void observe_inbound(const std::string& topic, const std::string& type_name,
+                       std::function<void(const void*)> observer);
   void run_inbound();
   void run_outbound();
   void take_inbound(fdds::Condition* which);

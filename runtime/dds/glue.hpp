@@ -71,12 +71,17 @@ class Inbound {
   uint64_t lost() const { return lost_.load(std::memory_order_relaxed); }        // gaps in the writers' seq
   uint64_t duplicates() const { return duplicates_.load(std::memory_order_relaxed); }  // seq not increasing
   uint64_t writer_restarts() const { return restarts_.load(std::memory_order_relaxed); }
+  // A bench's view of each sample (the message, of this topic's type), called by the pumping
+  // thread right after the sample was handed to every port it feeds: the moment it is readable
+  // there. Before start; one observer at most.
+  void observe(std::function<void(const void* msg)> observer) { observer_ = std::move(observer); }
 
  protected:
   void count_sequence(const void* writer_handle, std::size_t handle_size, uint64_t seq);
 
   std::string topic_;
   fdds::DataReader* reader_ = nullptr;
+  std::function<void(const void*)> observer_;
   std::atomic<uint64_t> received_{0}, lost_{0}, duplicates_{0}, restarts_{0};
   Histogram age_ns_;
   std::atomic<int64_t> oldest_arrival_ns_{0};

@@ -72,6 +72,7 @@ class PortInbound final : public Inbound {
       sample_.arrival_ns = now_ns;
       for (auto* channel : channels_) channel->write(sample_);
       for (auto* queue : queues_) queue->push(sample_);
+      if (observer_) observer_(&sample_.msg);
     }
     received_.fetch_add(n, std::memory_order_relaxed);
     return n;

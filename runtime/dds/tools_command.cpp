@@ -14,6 +14,7 @@
 #include "runtime/clock.hpp"
 #include "runtime/dds/discovery.hpp"
 #include "runtime/dds/glue.hpp"
+#include "runtime/dds/matched.hpp"
 #include "runtime/dds/tools.hpp"
 #include "runtime/fixed_text.hpp"
 
@@ -36,18 +37,6 @@ const TypeGlue& glue_of(const std::string& type_name) {
   const TypeGlue* g = find_glue(type_name);
   if (!g) throw std::runtime_error("no DDS type support for " + type_name);
   return *g;
-}
-
-uint32_t matched_readers(fdds::DataWriter* w) {
-  fdds::PublicationMatchedStatus s;
-  w->get_publication_matched_status(s);
-  return static_cast<uint32_t>(s.current_count);
-}
-
-uint32_t matched_writers(fdds::DataReader* r) {
-  fdds::SubscriptionMatchedStatus s;
-  r->get_subscription_matched_status(s);
-  return static_cast<uint32_t>(s.current_count);
 }
 
 // The component has answered, but other reliable readers of the command (a `gondola topic echo`

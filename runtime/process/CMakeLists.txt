@@ -3,9 +3,13 @@
 # timing probes. Knows no application: observers (run_observer.hpp) attach to a run.
 add_library(gondola_process STATIC
   bench_gaps.cpp
+  bench_latency.cpp
+  bench_latency_peer.cpp
   bench_steal.cpp
   bench_timing.cpp
+  child_process.cpp
   deployment_check.cpp
+  latency_components.cpp
   launcher.cpp
   report_json.cpp
   runner.cpp

@@ -1,9 +1,6 @@
 #include "runtime/process/bench_timing.hpp"
 
-#include <unistd.h>
-
 #include <chrono>
-#include <fstream>
 #include <thread>
 
 #include "runtime/process/report_json.hpp"
@@ -21,21 +18,6 @@ class EmptyComponent final : public Component {
  protected:
   void on_step(const Tick&) override {}
 };
-
-std::string first_line(const char* path) {
-  std::ifstream in(path);
-  std::string s;
-  std::getline(in, s);
-  return s;
-}
-
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown";
-}
 
 }  // namespace
 
@@ -69,12 +51,7 @@ nlohmann::json run_timing_probe(const TimingProbeOptions& o) {
   j["lateness_us"] = histogram_us(s.lateness_ns);
   j["exec_us"] = histogram_us(s.exec_ns);
   j["late_by_more_than_a_period"] = s.lateness_ns.fraction_above(task.rate().period_ns());
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
-  j["machine"] = {{"host", host},
-                  {"cpu", cpu_model()},
-                  {"cpus", std::thread::hardware_concurrency()},
-                  {"kernel", first_line("/proc/sys/kernel/osrelease")}};
+  j["machine"] = machine_description();
   return j;
 }
 

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "runtime/process/child_process.hpp"
 #include "runtime/process/deployment_check.hpp"
 #include "runtime/registry.hpp"
 #include "runtime/process/report_json.hpp"
@@ -43,15 +44,6 @@ struct Child {
   int last_status = 0;  // from waitpid
   std::vector<nlohmann::json> exits;
 };
-
-std::string exit_text(int status) {
-  if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) {
-    const char* abbrev = sigabbrev_np(WTERMSIG(status));
-    return abbrev ? std::string("killed by SIG") + abbrev : "killed by signal " + std::to_string(WTERMSIG(status));
-  }
-  return "status " + std::to_string(status);
-}
 
 bool failed(int status) { return !WIFEXITED(status) || WEXITSTATUS(status) != 0; }
 

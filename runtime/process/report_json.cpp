@@ -1,9 +1,12 @@
 #include "runtime/process/report_json.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 
 #include "runtime/fixed_text.hpp"
 
@@ -40,6 +43,34 @@ nlohmann::json task_json(const Task& task, bool with_timing) {
                      {"voluntary_switches", c->voluntary_switches}};
   }
   return j;
+}
+
+namespace {
+
+std::string first_line(const char* path) {
+  std::ifstream in(path);
+  std::string s;
+  std::getline(in, s);
+  return s;
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+}  // namespace
+
+nlohmann::json machine_description() {
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  return {{"host", host},
+          {"cpu", cpu_model()},
+          {"cpus", std::thread::hardware_concurrency()},
+          {"kernel", first_line("/proc/sys/kernel/osrelease")}};
 }
 
 nlohmann::json machine_json(const std::map<std::string, CpuShare>& shares) {

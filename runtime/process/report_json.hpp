@@ -14,6 +14,8 @@ nlohmann::json task_json(const Task& task, bool with_timing);
 nlohmann::json component_metrics(const Component& component);
 // Each CPU's steal, irq, softirq and busy time over a run, in %, keyed "cpu" (all) and "cpuN".
 nlohmann::json machine_json(const std::map<std::string, CpuShare>& shares);
+// The machine a measurement ran on: host name, CPU model, CPU count, kernel release.
+nlohmann::json machine_description();
 // Why a real-time run was degraded, one sentence per task that slipped (empty if none did):
 // its slips and longest run of them, its thread's page faults and preemptions, and what the
 // machine took from its CPU (steal, interrupts). `tasks` and `machine` as written above.
