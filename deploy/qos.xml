@@ -3,8 +3,28 @@
      gondola_participant, gondola_sampled_{writer,reader}, gondola_command_{writer,reader}. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
+    <!-- UDPv4 only, within a host too. With Fast DDS's built-in pair (shared memory + UDP), 2.9.1
+         sent every sample between two processes of one host twice, once over each (strace of a
+         bridge: a sendto to 127.0.0.1 and a shared-memory push per sample; both receive threads
+         busy on the reader's side), which doubled the work of both bridges: at 13 kHz the
+         writer's bridge fell behind and samples were lost (`gondola bench latency`,
+         docs/real-time.md). UDP alone was as fast (ping-pong half round trip p50 64.5 us vs
+         65.5 us over shared memory alone), reaches other hosts and other vendors, and leaves
+         nothing in /dev/shm. The receive buffer holds ~80 ms of a 13 kHz stream (the kernel
+         doubles it; net.core.rmem_max caps it). -->
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>gondola_udp</transport_id>
+        <type>UDPv4</type>
+        <sendBufferSize>1048576</sendBufferSize>
+        <receiveBufferSize>1048576</receiveBufferSize>
+      </transport_descriptor>
+    </transport_descriptors>
+
     <participant profile_name="gondola_participant">
       <rtps>
+        <userTransports><transport_id>gondola_udp</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
             <!-- A dead participant is noticed only when its own lease expires (20 s by default;
@@ -16,8 +36,8 @@
       </rtps>
     </participant>
 
-    <!-- Sampled state (rates, requests, encoders, telemetry): best effort, latest few, over the
-         SHM/UDP transports. No data-sharing: a restarted reader attaching to a 13 kHz writer's
+    <!-- Sampled state (rates, requests, encoders, telemetry): best effort, keep last, over UDP.
+         No data-sharing: a restarted reader attaching to a 13 kHz writer's
          data-sharing segment aborted inside Fast DDS 2.9.1 (ReaderPool::init_shared_segment
          assertion) in a launcher test here; the write it would save (~10 µs) is on the bridge
          thread, never on a periodic task. -->
@@ -29,8 +49,19 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
+    <!-- 1024 samples: 79 ms of a 13 kHz stream, as much as the writer's tap holds, so that the
+         reading bridge held off its CPU for a while (the host's pauses, a busy machine) loses
+         nothing. Deeper than 400 needs the resource limits too (max_instances 1: unkeyed types;
+         docs/platform-notes.md). -->
     <data_reader profile_name="gondola_sampled_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1024</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>1024</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <data_sharing><kind>OFF</kind></data_sharing>

@@ -12,6 +12,7 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 namespace gondola::dds {
 
@@ -40,8 +41,15 @@ Participant::Participant(int domain, const std::string& name, const std::string&
   profiles_ = !qos_file.empty();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
-  if (!profiles_ || factory->get_participant_qos_from_profile("gondola_participant", qos) != ReturnCode_t::RETCODE_OK)
+  if (!profiles_ || factory->get_participant_qos_from_profile("gondola_participant", qos) != ReturnCode_t::RETCODE_OK) {
     qos = fdds::PARTICIPANT_QOS_DEFAULT;
+    // As deploy/qos.xml: UDPv4 alone, since the built-in shared memory + UDP pair sent every
+    // same-host sample twice (why: there).
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->sendBufferSize = udp->receiveBufferSize = 1 << 20;
+    qos.transport().use_builtin_transports = false;
+    qos.transport().user_transports = {udp};
+  }
   qos.name(name);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos, listener,
                                              fdds::StatusMask::none());
@@ -118,8 +126,13 @@ fdds::DataReader* Participant::reader_on(fdds::Topic* t, bool reliable, int hist
   if (!profiles_ || subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     qos.reliability().kind = reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
     qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-    qos.history().depth = 64;
     qos.data_sharing().off();
+    if (reliable) {
+      qos.history().depth = 64;
+    } else {
+      // As deploy/qos.xml: 79 ms of a 13 kHz stream, what a writer's tap holds.
+      history_depth = history_depth > 0 ? history_depth : 1024;
+    }
   }
   if (late_joiner) qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   if (history_depth > 0) {
