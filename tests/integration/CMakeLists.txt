@@ -32,7 +32,7 @@ gondola_integration_test(cli_errors_test TIMEOUT 120)
 # `gondola describe` and the READMEs' parameter tables against the code.
 gondola_integration_test(describe_test TIMEOUT 60)
 
-# `gondola bench latency` for 1.5 s a path (DDS domain 211): samples on every path, none lost, the
-# report's keys; never a latency bound. RUN_SERIAL: a 13 kHz stream beside other tests is a
-# measurement of them, not of the bench.
+# `gondola bench latency` at 2 kHz for 1.5 s a path (DDS domain 211): samples on every path, none
+# lost, the report's keys; never a latency bound. RUN_SERIAL: its streams beside other tests would
+# measure them, not the bench.
 gondola_integration_test(bench_latency_test TIMEOUT 120 LIBS nlohmann_json::nlohmann_json PROPERTIES RUN_SERIAL TRUE)

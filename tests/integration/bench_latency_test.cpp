@@ -43,8 +43,12 @@ void expect_ordered_quantiles(const nlohmann::json& path, const std::string& nam
 
 TEST(BenchLatency, EveryPathCarriesSamplesAndLosesNone) {
   const std::string err = ::testing::TempDir() + "bench_latency_test.stderr";
-  // Domain 211 is this test's own; 1.5 s a path at the 13 kHz of the RW loop.
-  const auto r = bench("--seconds 1.5 --pinned --json --domain 211 --qos " + kSource + "/deploy/qos.xml", err);
+  // Domain 211 is this test's own. 2 kHz, not the 13 kHz the bench defaults to: at 13 kHz the
+  // bridges need over a CPU between them here (docs/real-time.md), and beside other engineers'
+  // builds the writing bridge was once held off long enough for its tap to overflow (1 run in 20):
+  // that is a measurement of the machine, for the bench to report. At 2 kHz a lost sample means
+  // a fault in the path or its sequence accounting.
+  const auto r = bench("--rate 2000 --seconds 1.5 --pinned --json --domain 211 --qos " + kSource + "/deploy/qos.xml", err);
   ASSERT_EQ(r.status, 0) << r.out << read_file(err);
   const nlohmann::json j = nlohmann::json::parse(r.out);
 
