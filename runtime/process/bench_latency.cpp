@@ -108,6 +108,9 @@ nlohmann::json raw_path(const LatencyBenchOptions& o) {
           // The same one-way time read as gondola's is: the ping's CLOCK_MONOTONIC stamp to the pong's take.
           {"one_way_by_clock_us", p.receiver["one_way_us"]},
           {"sent", ping["pings"]},
+          // One ping in flight: the rate the round trip allowed (at most --rate), for reading the
+          // p50s side by side: the gondola path carried --rate, a stream, all the while.
+          {"pings_per_s", ping["pings"].get<double>() / o.seconds},
           {"received", ping["replies"]},
           {"lost", ping["lost"]},
           {"late_replies", ping["late_replies"]},
@@ -159,6 +162,10 @@ std::string latency_summary(const nlohmann::json& r) {
     out += path_line(label.c_str(), r["gondola_pinned"]);
   }
   out += path_line("raw Fast DDS ping-pong (RTT/2)", r["raw"]);
+  char pace[160];
+  std::snprintf(pace, sizeof pace, "  (raw: one ping in flight, %.0f a second; gondola: a stream at %.0f Hz)\n",
+                r["raw"]["pings_per_s"].get<double>(), r["rate_hz"].get<double>());
+  out += pace;
   const auto& bar = r["bar"];
   char tail[240];
   std::snprintf(tail, sizeof tail, "  gondola/raw at p50: %.2f (bar: at most %.1f, %s); gondola lost %llu (bar: 0, %s)\n",

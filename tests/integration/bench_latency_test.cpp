@@ -74,6 +74,7 @@ TEST(BenchLatency, EveryPathCarriesSamplesAndLosesNone) {
   EXPECT_EQ(j.at("gondola").at("source_task").at("cpu").get<int>(), -1);
   EXPECT_GE(j.at("gondola_pinned").at("source_task").at("cpu").get<int>(), 0);
   EXPECT_TRUE(j.at("raw").contains("one_way_by_clock_us"));
+  EXPECT_GT(j.at("raw").at("pings_per_s").get<double>(), 0.0);
 
   EXPECT_GT(j.at("ratio_p50").get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(j.at("bar").at("ratio_p50_at_most").get<double>(), 1.5);
