@@ -95,6 +95,10 @@ nlohmann::json run_source(const LatencyPeerOptions& o) {
   std::this_thread::sleep_for(std::chrono::duration<double>(o.seconds));
   p.executor.stop();
   p.bridge.stop();  // its last pump sends what the port wrote before the stop
+  // The participant stays a moment before it goes: the sink drops what a writer it has heard leave
+  // sent (best effort acknowledges nothing to wait for), and the last samples' datagrams may still
+  // be waiting for its receive thread when that news arrives (seen: the last sample lost, 1 run in 6).
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const Task& task = *p.assembly.tasks().front();
   const dds::TopicStats out = p.topic_stats("out");
   return {{"writes", p.assembly.component("latency_source")->outputs().front()->writes()},
