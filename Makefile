@@ -25,7 +25,7 @@ demo: configure
 test: build
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 900
 
-# Every measurement side by side in one run, written to docs/performance.md (about 4 minutes).
+# Every measurement side by side in one run, written to docs/performance.md (about 7 minutes).
 bench: build
 	@scripts/performance-report.sh $(BUILD_DIR) docs/performance.md
 

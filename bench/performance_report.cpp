@@ -121,21 +121,26 @@ void timing(std::ostream& out, const json& launch) {
 
 void latency(std::ostream& out, const json& j) {
   out << "## Cross-process latency: gondola's ports and bridge against raw Fast DDS\n\n";
-  if (!j.is_object()) {
-    out << "Not measured (`gondola bench latency` gave no JSON; see `performance/latency.json`).\n\n";
+  if (!j.is_object() || !j.contains("gondola")) {
+    out << "Not measured (`gondola bench latency` gave no report; see `performance/latency.log`).\n\n";
     return;
   }
-  out << "`gondola bench latency`: one-way, µs, same payload and QoS, same run.\n\n"
-      << "| path | samples | lost | p50 | p99 | max |\n|---|---|---|---|---|---|\n";
-  for (const char* path : {"gondola", "raw", "gondola_pinned"}) {
+  out << "`gondola bench latency --seconds " << num(at(j, "/seconds_per_path"), 0) << " --pinned`, "
+      << num(at(j, "/rate_hz"), 0) << " Hz best effort, each path in two processes of this host, one after the "
+      << "other. Measured: " << at(j, "/measured").get<std::string>() << ". One-way latency, µs:\n\n"
+      << "| path | sent | received | lost | p50 | p99 | p99.9 | max |\n|---|---|---|---|---|---|---|---|\n";
+  for (const char* path : {"gondola", "gondola_pinned", "raw"}) {
     const json p = at(j, (std::string("/") + path).c_str());
     if (!p.is_object()) continue;
-    out << "| " << at(p, "/description").get<std::string>() << " | " << num(at(p, "/received"), 0) << " | "
+    const std::string what = std::string(path) == "raw"
+                                 ? "raw Fast DDS ping-pong (" + num(at(p, "/pings_per_s"), 0) + " pings/s)"
+                                 : "gondola: " + p.value("path", std::string("?"));
+    out << "| " << what << " | " << num(at(p, "/sent"), 0) << " | " << num(at(p, "/received"), 0) << " | "
         << num(at(p, "/lost"), 0) << " | " << num(at(p, "/latency_us/p50"), 1) << " | "
-        << num(at(p, "/latency_us/p99"), 1) << " | " << num(at(p, "/latency_us/max"), 0) << " |\n";
+        << num(at(p, "/latency_us/p99"), 1) << " | " << num(at(p, "/latency_us/p999"), 1) << " | "
+        << num(at(p, "/latency_us/max"), 0) << " |\n";
   }
-  out << "\np50 ratio gondola / raw Fast DDS: " << ratio(at(j, "/gondola/latency_us/p50"), at(j, "/raw/latency_us/p50"))
-      << ".\n\n";
+  out << "\np50 ratio gondola (unpinned) / raw Fast DDS: " << num(at(j, "/ratio_p50"), 2, "×") << ".\n\n";
 }
 
 void simulated_time(std::ostream& out, const json& sim, const json& coverage) {

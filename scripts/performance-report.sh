@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Measures what docs/performance.md reports, in one run, and writes it (`make bench` calls this).
 #   scripts/performance-report.sh [BUILD_DIR] [OUT.md]
-# Needs root for the real-time parts (SCHED_FIFO, cyclictest); takes about 4 minutes.
+# Needs root for the real-time parts (SCHED_FIFO, cyclictest); takes about 7 minutes.
 set -uo pipefail
 build=${1:-build}
 out=${2:-docs/performance.md}
@@ -14,8 +14,8 @@ step "1/5 the distributed deployment for 60 s, after 10 s each of the timing pro
 "$g" launch deploy/sim-distributed.xml --scenario sine-scan-short --duration 60 --domain 47 --probe 10 \
   --out "$dir/launch" > "$dir/launch.log" 2>&1 || step "   the launch failed: $dir/launch.log"
 
-step "2/5 cross-process latency, gondola's ports against raw Fast DDS ..."
-"$g" bench latency --seconds 10 --json > "$dir/latency.json" 2> "$dir/latency.log" || step "   failed: $dir/latency.log"
+step "2/5 cross-process latency, gondola's ports against raw Fast DDS, 60 s a path ..."
+"$g" bench latency --seconds 60 --pinned --json > "$dir/latency.json" 2> "$dir/latency.log" || step "   failed: $dir/latency.log"
 
 step "3/5 simulated time: 300 s of sine scan, then the coverage day ..."
 "$g" run deploy/sim.xml --scenario sine-scan --duration 300 --out "$dir/sim" > /dev/null 2> "$dir/sim.log" ||
