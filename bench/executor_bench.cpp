@@ -50,7 +50,7 @@ void BM_SimulatedExecutorChain(benchmark::State& state) {
   }
   benchmark::DoNotOptimize(chain.back()->out.latest().msg.value());
   state.counters["components"] = n;
-  state.counters["ns_per_component"] =
+  state.counters["s_per_component"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
@@ -72,7 +72,7 @@ void BM_HandWrittenChain(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.counters["components"] = n;
-  state.counters["ns_per_component"] =
+  state.counters["s_per_component"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 

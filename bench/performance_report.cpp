@@ -167,7 +167,8 @@ void google_benchmark(std::ostream& out, const fs::path& dir) {
   out << "## Google Benchmark\n\n| benchmark | real time | CPU time | counters |\n|---|---|---|---|\n";
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().rfind("gbench_", 0) == 0) files.push_back(e.path());
+    if (e.path().filename().string().rfind("gbench_", 0) == 0 && e.path().extension() == ".json")
+      files.push_back(e.path());
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     const json j = read_json(f);
@@ -184,7 +185,9 @@ void google_benchmark(std::ostream& out, const fs::path& dir) {
                                       "repetitions", "repetition_index", "threads", "iterations", "real_time",
                                       "cpu_time", "time_unit"};
         if (std::find(std::begin(known), std::end(known), k) != std::end(known) || !v.is_number()) continue;
-        counters << (counters.tellp() > 0 ? ", " : "") << k << " " << num(v, v.get<double>() < 10 ? 3 : 1);
+        char value[32];
+        std::snprintf(value, sizeof value, "%.4g", v.get<double>());
+        counters << (counters.tellp() > 0 ? ", " : "") << k << " " << value;
       }
       out << "| `" << b.value("name", "?") << "` | " << num(b["real_time"], 3) << " " << unit << " | "
           << num(b["cpu_time"], 3) << " " << unit << " | " << counters.str() << " |\n";
