@@ -114,10 +114,11 @@ class FastIntegrator final : public PlantIntegrator {
 
   ~FastIntegrator() override { ARKodeButcherTable_Free(table_); }
 
-  void restart(double t_s, const StateVector& y, Discontinuity what) override {
+  // The plain instance goes on from where it stopped, which is the (t, y) advance() is given
+  // unless y was edited or the contact changed (other root functions): then it starts afresh.
+  // A jump of the inputs alone needs nothing (each step's first stage is evaluated anew).
+  void restart(double, const StateVector&, Discontinuity what) override {
     if (what == Discontinuity::state) plain_is_current_ = false;
-    (void)t_s;
-    (void)y;
   }
 
   Advance advance(double t_end_s, double& t_s, StateVector& y) override {
