@@ -104,26 +104,20 @@ double max_norm(N_Vector x) {
   return m;
 }
 
-double wrms_norm(N_Vector x, N_Vector w) {
-  const double *xd = d(x), *wd = d(w);
+// Sum of (x w)^2 over the components whose mask is > 0 (all of them without a mask).
+double weighted_squares(N_Vector x, N_Vector w, N_Vector mask = nullptr) {
+  const double *xd = d(x), *wd = d(w), *md = mask ? d(mask) : nullptr;
   double sum = 0.0;
   for (int i = 0; i < N; ++i) {
+    if (md && md[i] <= 0.0) continue;
     const double p = xd[i] * wd[i];
     sum += p * p;
   }
-  return std::sqrt(sum / N);
+  return sum;
 }
 
-double wrms_norm_mask(N_Vector x, N_Vector w, N_Vector id) {
-  const double *xd = d(x), *wd = d(w), *idd = d(id);
-  double sum = 0.0;
-  for (int i = 0; i < N; ++i) {
-    if (idd[i] <= 0.0) continue;
-    const double p = xd[i] * wd[i];
-    sum += p * p;
-  }
-  return std::sqrt(sum / N);
-}
+double wrms_norm(N_Vector x, N_Vector w) { return std::sqrt(weighted_squares(x, w) / N); }
+double wrms_norm_mask(N_Vector x, N_Vector w, N_Vector id) { return std::sqrt(weighted_squares(x, w, id) / N); }
 
 double minimum(N_Vector x) {
   const double* xd = d(x);
@@ -132,15 +126,7 @@ double minimum(N_Vector x) {
   return m;
 }
 
-double wl2_norm(N_Vector x, N_Vector w) {
-  const double *xd = d(x), *wd = d(w);
-  double sum = 0.0;
-  for (int i = 0; i < N; ++i) {
-    const double p = xd[i] * wd[i];
-    sum += p * p;
-  }
-  return std::sqrt(sum);
-}
+double wl2_norm(N_Vector x, N_Vector w) { return std::sqrt(weighted_squares(x, w)); }
 
 double l1_norm(N_Vector x) {
   const double* xd = d(x);

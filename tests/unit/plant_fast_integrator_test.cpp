@@ -57,39 +57,38 @@ double worst_relative_difference(const StateVector& a, const StateVector& b) {
   return worst;
 }
 
-// Held inputs: SUNDIALS 6.4 would start each step from the previous one's last stage (RK4's last
-// node is c = 1, so it takes it for f(t_{n+1}, y_{n+1}), which it is not); at 77 us that error is
-// ~1e-9 of the state per step, far above round-off.
-TEST(PlantFastIntegrator, HeldInputsGiveClassicalRk4AtEveryTick) {
-  PlantModel model = slipping_pivot_model();
+// 200 ticks of the fast integrator against RK4 written out; with `inputs_jump` the RW current
+// changes before every tick, told to the integrator as the plant tells it.
+void expect_rk4_at_every_tick(PlantModel& model, bool inputs_jump) {
   auto integrator = make_fast_integrator(model, 1);
   integrator->prepare(moving_state());
   StateVector y = moving_state(), expected = moving_state();
   double t = 0.0;
   integrator->restart(t, y, Discontinuity::state);
   for (int k = 1; k <= 200; ++k) {
+    if (inputs_jump) {
+      model.inputs.wheel_current_request_a = (k % 2 ? 4.0 : -3.0);
+      integrator->restart(t, y, Discontinuity::inputs);
+    }
     ASSERT_EQ(integrator->advance(k * kTickS, t, y), Advance::reached) << "tick " << k;
     expected = rk4_step(model, expected, kTickS);
     ASSERT_LT(worst_relative_difference(y, expected), 1e-14) << "tick " << k;
   }
 }
 
+// Held inputs: SUNDIALS 6.4 would start each step from the previous one's last stage (RK4's last
+// node is c = 1, so it takes it for f(t_{n+1}, y_{n+1}), which it is not); at 77 us that error is
+// ~1e-9 of the state per step, far above round-off.
+TEST(PlantFastIntegrator, HeldInputsGiveClassicalRk4AtEveryTick) {
+  PlantModel model = slipping_pivot_model();
+  expect_rk4_at_every_tick(model, false);
+}
+
 // Inputs jumping at every tick (as the RW DAC does) need no restart of the solver: each step's
 // first stage sees the inputs held over it.
 TEST(PlantFastIntegrator, InputsJumpingAtEveryTickAreSeenFromTheStartOfTheStep) {
   PlantModel model = slipping_pivot_model();
-  auto integrator = make_fast_integrator(model, 1);
-  integrator->prepare(moving_state());
-  StateVector y = moving_state(), expected = moving_state();
-  double t = 0.0;
-  integrator->restart(t, y, Discontinuity::state);
-  for (int k = 1; k <= 200; ++k) {
-    model.inputs.wheel_current_request_a = (k % 2 ? 4.0 : -3.0);
-    integrator->restart(t, y, Discontinuity::inputs);
-    ASSERT_EQ(integrator->advance(k * kTickS, t, y), Advance::reached) << "tick " << k;
-    expected = rk4_step(model, expected, kTickS);
-    ASSERT_LT(worst_relative_difference(y, expected), 1e-14) << "tick " << k;
-  }
+  expect_rk4_at_every_tick(model, true);
 }
 
 // A slipping bearing braked by its rolling friction reaches zero speed inside some tick: the
