@@ -10,6 +10,7 @@ add_library(gondola_app STATIC
   cmd_lifecycle.cpp
   cmd_preview.cpp
   cmd_run.cpp
+  cmd_security.cpp
   cmd_sky.cpp
   cmd_topic.cpp
   commands.cpp

@@ -50,7 +50,7 @@ uint32_t count_option(const cli::Args& args, const std::string& name) {
 
 int cmd_mode(const std::vector<std::string>& argv) {
   std::set<std::string> options = kModeOptions;
-  options.insert({"--to", "--domain", "--timeout"});
+  options.insert({"--to", "--domain", "--security", "--identity", "--timeout"});
   cli::Args args(argv, {}, options);
   if (args.positional().size() != 1) throw cli::UsageError("expected one mode: stop, goto, sine_scan or science_scan");
   const std::string mode = args.positional()[0];
@@ -77,12 +77,12 @@ int cmd_mode(const std::vector<std::string>& argv) {
   c.el_step_count(count_option(args, "--el-step-count"));
   const std::string target = required_target(args);
   const double timeout_s = args.number_in("--timeout", 5.0, 0.1, 600.0);
-  dds::Commander commander(tool_domain(args));
+  dds::Commander commander(tool_domain(args, kCommandingIdentity));
   return report_outcome(commander.send(target, "command", c, timeout_s), mode + " on " + target);
 }
 
 int cmd_pivot_mode(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {"--confirm"}, {"--to", "--domain", "--timeout"});
+  cli::Args args(argv, {"--confirm"}, {"--to", "--domain", "--security", "--identity", "--timeout"});
   if (args.positional().size() != 1) throw cli::UsageError("expected one pivot mode: velocity or torque");
   const std::string mode = args.positional()[0];
   if (mode != "velocity" && mode != "torque") throw cli::UsageError("unknown pivot mode " + mode + "; expected velocity or torque");
@@ -91,19 +91,19 @@ int cmd_pivot_mode(const std::vector<std::string>& argv) {
   c.confirm(args.flag("--confirm"));
   const std::string target = required_target(args);
   const double timeout_s = args.number_in("--timeout", 5.0, 0.1, 600.0);
-  dds::Commander commander(tool_domain(args));
+  dds::Commander commander(tool_domain(args, kCommandingIdentity));
   return report_outcome(commander.send(target, "mode_command", c, timeout_s), mode + " mode on " + target);
 }
 
 int cmd_elevation(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {}, {"--to", "--domain", "--timeout"});
+  cli::Args args(argv, {}, {"--to", "--domain", "--security", "--identity", "--timeout"});
   if (args.positional().size() != 1 || args.positional()[0] != "clear-abort")
     throw cli::UsageError("expected one elevation action: clear-abort");
   msg::ElevationCommand c;
   c.action(1);  // ElevationCommandAction clear_abort (idl/elevation.idl)
   const std::string target = required_target(args);
   const double timeout_s = args.number_in("--timeout", 5.0, 0.1, 600.0);
-  dds::Commander commander(tool_domain(args));
+  dds::Commander commander(tool_domain(args, kCommandingIdentity));
   return report_outcome(commander.send(target, "command", c, timeout_s), "clear-abort on " + target);
 }
 

@@ -55,7 +55,7 @@ void print_launch_summary(const nlohmann::json& r, const std::string& out_dir) {
 
 int cmd_launch(const std::vector<std::string>& argv) {
   cli::Args args(argv, {"--quiet"},
-                 {"--duration", "--out", "--host", "--domain", "--scenario", "--stop-timeout", "--probe"});
+                 {"--duration", "--out", "--host", "--domain", "--scenario", "--stop-timeout", "--probe", "--security"});
   if (args.positional().size() != 1) throw cli::UsageError("expected one deployment file");
   LaunchOptions o;
   o.deployment_file = args.positional()[0];
@@ -64,6 +64,7 @@ int cmd_launch(const std::vector<std::string>& argv) {
   const long domain = args.integer("--domain", -1);  // range-checked before the narrowing to int
   if (domain < -1 || domain > 232) throw cli::UsageError("--domain must be a DDS domain id in 0..232");
   o.domain = static_cast<int>(domain);
+  o.security_dir = args.get_or("--security", "");
   o.registry = &all_components();
   o.summary_keys = {"az", "rw", "el", "figures", "scenario", "sim_time_s"};
   if (auto scenario = args.get("--scenario")) {

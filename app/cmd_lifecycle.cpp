@@ -14,14 +14,14 @@ namespace gondola::app {
 namespace {
 
 int send_lifecycle(const std::vector<std::string>& argv, std::string_view what) {
-  cli::Args args(argv, {}, {"--domain", "--timeout"});
+  cli::Args args(argv, {}, {"--domain", "--security", "--identity", "--timeout"});
   const auto& pos = args.positional();
   const std::string example = "gondola " + std::string(what) + " az";
   if (pos.size() != 1) throw cli::UsageError("expected: COMPONENT, e.g. " + example);
   if (pos[0].empty() || pos[0].size() > 31)
     throw cli::UsageError("COMPONENT '" + pos[0] + "': expected 1 to 31 characters (ParameterSet, idl/system.idl)");
   const double timeout_s = args.number_in("--timeout", 5.0, 0.1, 600.0);
-  dds::Commander commander(tool_domain(args));
+  dds::Commander commander(tool_domain(args, kCommandingIdentity));
   const dds::CommandOutcome o = commander.set_parameter(pos[0], std::string(what), "", timeout_s);
   char now[160];
   std::snprintf(now, sizeof now, "%s is %s", pos[0].c_str(), o.value.c_str());

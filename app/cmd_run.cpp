@@ -51,7 +51,7 @@ std::string scenarios_help() {
 }
 
 int cmd_run(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {"--realtime", "--quiet", "--no-dds"}, {"--duration", "--out", "--process", "--domain", "--scenario"});
+  cli::Args args(argv, {"--realtime", "--quiet", "--no-dds"}, {"--duration", "--out", "--process", "--domain", "--scenario", "--security"});
   if (args.positional().size() != 1 || args.positional()[0].empty())
     throw cli::UsageError("expected one deployment file, e.g. deploy/sim.xml");
   RunOptions o;
@@ -60,13 +60,14 @@ int cmd_run(const std::vector<std::string>& argv) {
   const std::string scenario = args.get_or("--scenario", "");
   o.realtime = args.flag("--realtime");
   // Simulated time runs without DDS: these would be silently ignored there.
-  for (const char* realtime_only : {"--domain", "--no-dds"})
+  for (const char* realtime_only : {"--domain", "--no-dds", "--security"})
     if ((args.get(realtime_only) || args.flag(realtime_only)) && !o.realtime)
       throw cli::UsageError(std::string(realtime_only) + " applies to real time only: add --realtime, or leave it out");
   o.process = args.get_or("--process", "");
   o.quiet = args.flag("--quiet");
   o.domain = static_cast<int>(args.integer_in("--domain", -1, 0, 232));
   o.dds = !args.flag("--no-dds");
+  o.security_dir = args.get_or("--security", "");
   std::string created_dir;
   if (args.get("--out")) {
     o.out_dir = *args.get("--out");

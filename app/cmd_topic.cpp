@@ -45,13 +45,13 @@ std::string reliability_of(const dds::TopicInfo& t) {
 }
 
 int topic_list(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {"--verbose"}, {"--domain", "--seconds"});
+  cli::Args args(argv, {"--verbose"}, {"--domain", "--security", "--identity", "--seconds"});
   if (!args.positional().empty()) throw cli::UsageError("unexpected argument " + args.positional()[0]);
-  const int domain = tool_domain(args);
+  const dds::Domain domain = tool_domain(args, kWatchingIdentity);
   const double seconds = args.number_in("--seconds", 3.0, 0.1, 600.0);
   const auto topics = dds::discover_topics(domain, seconds);
   if (topics.empty()) {
-    std::fprintf(stderr, "no topics on domain %d within %g s (is the deployment running, on this domain?)\n", domain,
+    std::fprintf(stderr, "no topics on domain %d within %g s (is the deployment running, on this domain?)\n", domain.id,
                  seconds);
     return 1;
   }
@@ -76,9 +76,9 @@ int topic_list(const std::vector<std::string>& argv) {
 }
 
 int topic_echo(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {}, {"--domain", "--count", "--seconds", "--discovery"});
-  if (args.positional().size() != 1) throw cli::UsageError("expected one topic name, e.g. plant.pointing (gondola topic list shows them)");
-  const int domain = tool_domain(args);
+  cli::Args args(argv, {}, {"--domain", "--security", "--identity", "--count", "--seconds", "--discovery"});
+  if (args.positional().size() != 1) throw cli::UsageError("expected one topic name, e.g. plant/pointing (gondola topic list shows them)");
+  const dds::Domain domain = tool_domain(args, kWatchingIdentity);
   const long count = args.integer_in("--count", 0, 0, 1'000'000'000);  // 0: no limit
   const double seconds = args.number_in("--seconds", 0.0, 0.0, 1e7);
   const double discovery_s = args.number_in("--discovery", 5.0, 0.1, 600.0);
@@ -123,9 +123,9 @@ void print_rate(const char* label, const dds::RateSummary& r) {
 }
 
 int topic_hz(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {}, {"--domain", "--seconds", "--discovery"});
-  if (args.positional().size() != 1) throw cli::UsageError("expected one topic name, e.g. plant.pointing (gondola topic list shows them)");
-  const int domain = tool_domain(args);
+  cli::Args args(argv, {}, {"--domain", "--security", "--identity", "--seconds", "--discovery"});
+  if (args.positional().size() != 1) throw cli::UsageError("expected one topic name, e.g. plant/pointing (gondola topic list shows them)");
+  const dds::Domain domain = tool_domain(args, kWatchingIdentity);
   const double seconds = args.number_in("--seconds", 0.0, 0.0, 1e7);
   const double discovery_s = args.number_in("--discovery", 5.0, 0.1, 600.0);
   install_stop_handlers();

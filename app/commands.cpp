@@ -13,6 +13,7 @@ const std::vector<Command>& commands() {
        "  --realtime     run on the real-time executor against the wall clock (default: simulated time)\n"
        "  --process NAME run only that process of the deployment\n"
        "  --domain N     DDS domain (real time; default: the deployment's)\n"
+       "  --security DIR DDS Security directory (real time; default: the deployment's security=, else off)\n"
        "  --no-dds       real time without the DDS bridge (no cross-process ports, telemetry or commands)\n"
        "  --quiet        no progress or event lines on stderr",
        cmd_run},
@@ -24,6 +25,7 @@ const std::vector<Command>& commands() {
        "  --stop-timeout), restarts them as their restart= policy says, and writes DIR/report.json\n"
        "  (default DIR: launch-out) with each process's report and exit status.\n"
        "  --domain N   DDS domain for every process, so that launches side by side never meet\n"
+       "  --security DIR  DDS Security for every process (gondola security init; default: the deployment's)\n"
        "  --probe S    first run a bare task like the fastest real-time one (gondola bench timing) and\n"
        "               cyclictest, S s each, and print the deployment's timing against theirs",
        cmd_launch},
@@ -70,6 +72,7 @@ const std::vector<Command>& commands() {
        "  hz     once a second and at the end: arrival rate, min/max/std of the interval, samples received and\n"
        "         lost (gaps in the writers' header.seq); runs S seconds (default: until Ctrl-C)\n"
        "  --domain N     DDS domain (default: $GONDOLA_DOMAIN, else 0)\n"
+       "  --security DIR [--identity NAME]  DDS Security (gondola security init; default identity ground-readonly)\n"
        "  --discovery S  how long echo and hz wait for the topic to appear (default 5)\n"
        "  examples: gondola topic list --domain 17\n"
        "            gondola topic echo tlm/filter/out --domain 17 --count 3\n"
@@ -95,6 +98,7 @@ const std::vector<Command>& commands() {
        "  command_id and prints the answer. Exit status: 0 accepted, 1 refused (with the reason), 3 no answer\n"
        "  within --timeout S (default 5).\n"
        "  --domain N  DDS domain (default: $GONDOLA_DOMAIN, else 0)\n"
+       "  --security DIR [--identity NAME]  DDS Security (gondola security init; default identity ground)\n"
        "  examples: gondola cmd mode sine_scan --center 225 --amplitude 45 --accel 0.8 --el 35 --to modes --domain 51\n"
        "            gondola cmd mode goto --az 200 --el 40 --to modes\n"
        "            gondola cmd pivot-mode torque --to pivot; gondola cmd pivot-mode torque --confirm --to pivot",
@@ -106,6 +110,7 @@ const std::vector<Command>& commands() {
        "  gondola/parameter_ack with the value now in force. Exit status: 0 accepted, 1 refused (with the\n"
        "  reason), 3 no answer within --timeout S (default 5).\n"
        "  --domain N  DDS domain (default: $GONDOLA_DOMAIN, else 0)\n"
+       "  --security DIR [--identity NAME]  DDS Security (gondola security init; default identity ground)\n"
        "  example: gondola param set modes max_accel_dps2 0.9 --domain 51",
        cmd_param},
       {"resume", "take a component of a running deployment out of fault or safe: `gondola resume az`",
@@ -117,6 +122,7 @@ const std::vector<Command>& commands() {
        "  now in force. A component that is running is refused with its state. Exit status: 0 accepted,\n"
        "  1 refused (with the reason), 3 no answer within --timeout S (default 5).\n"
        "  --domain N  DDS domain (default: $GONDOLA_DOMAIN, else 0)\n"
+       "  --security DIR [--identity NAME]  DDS Security (gondola security init; default identity ground)\n"
        "  example: gondola resume az --domain 51",
        cmd_resume},
       {"safe", "put a running component of a running deployment in safe: `gondola safe el`",
@@ -127,8 +133,22 @@ const std::vector<Command>& commands() {
        "  unless the component is running. Exit status: 0 accepted, 1 refused (with the reason), 3 no\n"
        "  answer within --timeout S (default 5).\n"
        "  --domain N  DDS domain (default: $GONDOLA_DOMAIN, else 0)\n"
+       "  --security DIR [--identity NAME]  DDS Security (gondola security init; default identity ground)\n"
        "  example: gondola safe el --domain 51",
        cmd_safe},
+      {"security", "DDS Security for a deployment: `gondola security init deploy/sim-distributed.xml --out sec`",
+       "usage: gondola security init DEPLOY.xml --out DIR\n"
+       "  makes DIR (new, or empty): a test CA (DIR/ca.pem, its key in DIR/private/), the governance\n"
+       "  (DIR/governance.p7s: only authenticated participants join; commands and parameter sets encrypted\n"
+       "  and signed, every other topic signed) and one identity per process and per ground role\n"
+       "  (DIR/identities/NAME/: cert.pem, key.pem, permissions.p7s). Each process may publish exactly the\n"
+       "  topics its bridge writes and read those it reads; only the identity 'ground' may write commands\n"
+       "  and parameter sets; 'ground-readonly' reads everything and writes nothing. Then:\n"
+       "    gondola launch DEPLOY.xml --security DIR        (or security=\"DIR\" on <deployment>)\n"
+       "    gondola cmd ... --security DIR                  (identity ground; topic: ground-readonly)\n"
+       "  Participants kept out are reported by every flight process as a 'participant_denied' event.\n"
+       "  Keys and rotation: docs/security.md",
+       cmd_security},
       {"sky", "sidereal time and az/el of a sky position or the sun: `gondola sky --lat -77.85 --lon 166.67 --utc 2015-01-02T00:00:00Z --sun`",
        "usage: gondola sky --lat DEG --lon DEG --utc ISO8601 (--radec RA_DEG DEC_DEG | --ra DEG --dec DEG | --sun)\n"
        "                   [--alt M] [--dut1 S]\n"

@@ -20,6 +20,12 @@ std::string Where::str() const {
 }
 
 namespace {
+// A file named in a deployment, relative to the deployment file's own directory.
+std::filesystem::path relative_to(const std::string& deployment_file, const std::string& name) {
+  std::filesystem::path path(name);
+  return path.is_relative() ? std::filesystem::path(deployment_file).parent_path() / path : path;
+}
+
 std::string join_problems(const std::vector<DeploymentError::Problem>& problems) {
   std::string s;
   for (const auto& p : problems) {
@@ -186,17 +192,13 @@ DeploymentSpec parse_deployment(const std::string& xml_text, const std::string& 
   d.where = p.where(root);
   d.name = attribute_or(p, root, "name");
   d.domain = static_cast<int>(whole_or(p, root, "domain", 0));
-  if (auto q = p.attr(root, "qos")) {
-    std::filesystem::path qp(*q);
-    if (qp.is_relative()) qp = std::filesystem::path(file_name).parent_path() / qp;
-    d.qos_file = qp.string();
-  }
+  if (auto q = p.attr(root, "qos")) d.qos_file = relative_to(file_name, *q).string();
+  if (auto s = p.attr(root, "security")) d.security_dir = relative_to(file_name, *s).string();
   for (xmlNode* ch = root->children; ch; ch = ch->next) {
     if (is_element(ch, "process")) {
       d.processes.push_back(parse_process(p, ch));
     } else if (is_element(ch, "wiring")) {
-      std::filesystem::path wp(attribute_or(p, ch, "file"));
-      if (wp.is_relative()) wp = std::filesystem::path(file_name).parent_path() / wp;
+      const std::filesystem::path wp = relative_to(file_name, attribute_or(p, ch, "file"));
       if (!std::filesystem::is_regular_file(wp)) {
         p.problem(ch, "no wiring file " + wp.string() + " (file= is relative to this deployment's folder)");
         continue;

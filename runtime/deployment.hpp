@@ -90,6 +90,7 @@ struct DeploymentSpec {
   std::string name;
   int domain = 0;
   std::string qos_file;  // resolved relative to the deployment file; empty = none
+  std::string security_dir;  // DDS Security (gondola security init), resolved likewise; empty = off
   std::vector<ProcessSpec> processes;
   std::vector<ConnectionSpec> connections;
   std::vector<TelemetrySpec> telemetry;

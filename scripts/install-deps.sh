@@ -13,6 +13,7 @@ packages=(
   libcairo2-dev libgetdata-dev
   iproute2 procps rt-tests
   cyclonedds-dev cyclonedds-tools
+  openssl tcpdump
 )
 
 missing=()

@@ -18,7 +18,7 @@
 #include "runtime/clock.hpp"
 #include "runtime/dds/matched.hpp"
 #include "runtime/fixed_text.hpp"
-#include "runtime/topic_names.hpp"
+#include "runtime/bridge_plan.hpp"
 
 namespace gondola::dds {
 
@@ -86,46 +86,32 @@ struct HeldCount {
 Bridge::Bridge(Assembly& assembly, BridgeOptions options)
     : assembly_(assembly),
       options_(std::move(options)),
-      participant_(options_.domain, options_.process.empty() ? "gondola" : options_.process, assembly.spec().qos_file) {
+      security_watch_(options_.security_dir.empty() ? nullptr : std::make_unique<SecurityWatch>()),
+      participant_(Domain{options_.domain, Security{options_.security_dir, options_.process}},
+                   options_.process.empty() ? "gondola" : options_.process, assembly.spec().qos_file,
+                   security_watch_.get()) {
   register_type_objects();
   if (!options_.now_ns) options_.now_ns = [] { return monotonic_ns(); };
 
-  // Connections that cross to another process.
-  for (const RemoteEndpoint& r : assembly.remote_endpoints()) {
-    if (r.outgoing) {
-      add_outbound(static_cast<OutputBase&>(*r.local_port), r.topic(), 0);
+  for (const PlannedEndpoint& e : bridge_plan(assembly)) {
+    if (e.outgoing) {
+      add_outbound(static_cast<OutputBase&>(*e.port), e.topic, e.min_interval_ns);
     } else {
-      add_inbound(static_cast<InputBase&>(*r.local_port), r.topic(), false);
+      add_inbound(static_cast<InputBase&>(*e.port), e.topic, e.external);
     }
   }
-  // Telemetry taps of this process's outputs.
-  for (const TelemetrySpec& t : assembly.spec().telemetry) {
-    Component* c = assembly.component(t.port.component);
-    if (!c) continue;
-    add_outbound(static_cast<OutputBase&>(*c->find_port(t.port.port)), telemetry_topic(t.port.component, t.port.port),
-                 static_cast<int64_t>(1e9 / t.rate_hz));
-  }
-  // Ground commands and their acknowledgements.
-  // Every command queue takes commands from the ground too; every output that delivers each
-  // sample (acknowledgements, commands) is published for the ground under its own name.
-  for (Component* c : assembly.components()) {
-    for (InputBase* in : c->inputs())
-      if (in->kind() == InputKind::Queued) add_inbound(*in, command_topic(c->name(), in->name()), true);
-    for (OutputBase* out : c->outputs())
-      if (out->delivery() == Delivery::every) add_outbound(*out, port_topic(c->name(), out->name()), 0);
-  }
-  heartbeat_ = participant_.writer("gondola/heartbeat", glue_for(type_name_of<msg::Heartbeat>(), "heartbeat"), false);
-  timing_ = participant_.writer("gondola/timing", glue_for(type_name_of<msg::TaskTiming>(), "timing"), false);
-  events_ = participant_.writer("gondola/events", glue_for(type_name_of<msg::Event>(), "events"), true);
+  heartbeat_ = participant_.writer(std::string(kHeartbeatTopic), glue_for(type_name_of<msg::Heartbeat>(), "heartbeat"), false);
+  timing_ = participant_.writer(std::string(kTimingTopic), glue_for(type_name_of<msg::TaskTiming>(), "timing"), false);
+  events_ = participant_.writer(std::string(kEventsTopic), glue_for(type_name_of<msg::Event>(), "events"), true);
   parameter_ack_ =
-      participant_.writer("gondola/parameter_ack", glue_for(type_name_of<msg::ParameterAck>(), "parameter_ack"), true);
+      participant_.writer(std::string(kParameterAckTopic), glue_for(type_name_of<msg::ParameterAck>(), "parameter_ack"), true);
   parameter_set_ =
-      participant_.reader("gondola/parameter_set", glue_for(type_name_of<msg::ParameterSet>(), "parameter_set"), true);
-  links_ = participant_.writer("gondola/links", glue_for(type_name_of<msg::TopicCounts>(), "links"), false);
+      participant_.reader(std::string(kParameterSetTopic), glue_for(type_name_of<msg::ParameterSet>(), "parameter_set"), true);
+  links_ = participant_.writer(std::string(kLinksTopic), glue_for(type_name_of<msg::TopicCounts>(), "links"), false);
   if (options_.watch_health) {
-    heartbeat_in_ = participant_.reader("gondola/heartbeat", glue_for(type_name_of<msg::Heartbeat>(), "heartbeat"), false);
-    timing_in_ = participant_.reader("gondola/timing", glue_for(type_name_of<msg::TaskTiming>(), "timing"), false);
-    links_in_ = participant_.reader("gondola/links", glue_for(type_name_of<msg::TopicCounts>(), "links"), false);
+    heartbeat_in_ = participant_.reader(std::string(kHeartbeatTopic), glue_for(type_name_of<msg::Heartbeat>(), "heartbeat"), false);
+    timing_in_ = participant_.reader(std::string(kTimingTopic), glue_for(type_name_of<msg::TaskTiming>(), "timing"), false);
+    links_in_ = participant_.reader(std::string(kLinksTopic), glue_for(type_name_of<msg::TopicCounts>(), "links"), false);
   }
 }
 
@@ -327,6 +313,7 @@ void Bridge::pump_outbound() {
 void Bridge::service(int64_t mono) {
   send_parameter_acks();
   publish_events();
+  publish_security_denials();
   if (mono >= next_health_ns_) {
     publish_health(mono);
     publish_links();
@@ -392,20 +379,39 @@ void Bridge::send_parameter_acks() {
     }
 }
 
+void Bridge::write_event(const EventRecord& r) {
+  msg::Event e;
+  e.header().seq(++event_seq_);
+  e.header().stamp_ns(r.time_ns);
+  e.component_name(r.component);
+  e.severity(static_cast<uint8_t>(r.severity));
+  e.count(r.count);
+  e.text(r.text);
+  e.key(r.key);
+  events_->write(&e);
+  if (options_.on_event) options_.on_event(r);
+}
+
+// What DDS Security kept out, told to the ground once per participant as any other event.
+void Bridge::publish_security_denials() {
+  if (!security_watch_) return;
+  for (const std::string& denial : security_watch_->take_denials()) {
+    EventRecord r;
+    r.time_ns = options_.now_ns();
+    r.severity = Severity::warning;
+    r.count = 1;
+    copy_text(r.component, std::string_view("security"));
+    copy_text(r.key, std::string_view("participant_denied"));
+    copy_text(r.text, "denied " + denial);
+    write_event(r);
+  }
+}
+
 void Bridge::publish_events() {
   EventRecord r;
   for (Component* c : assembly_.components()) {
     while (c->events().records().pop(r)) {
-      msg::Event e;
-      e.header().seq(++event_seq_);
-      e.header().stamp_ns(r.time_ns);
-      e.component_name(r.component);
-      e.severity(static_cast<uint8_t>(r.severity));
-      e.count(r.count);
-      e.text(r.text);
-      e.key(r.key);
-      events_->write(&e);
-      if (options_.on_event) options_.on_event(*c, r);
+      write_event(r);
     }
   }
 }

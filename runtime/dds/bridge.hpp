@@ -31,6 +31,7 @@
 #include "runtime/doorbell.hpp"
 #include "runtime/dds/glue.hpp"
 #include "runtime/dds/participant.hpp"
+#include "runtime/dds/security.hpp"
 #include "runtime/events.hpp"
 #include "runtime/type_name.hpp"
 
@@ -50,7 +51,9 @@ struct BridgeOptions {
   std::function<int64_t()> now_ns;      // the executor's time base, for arrival stamps
   std::function<bool()> realtime;       // whether the executor got real-time scheduling
   // Every event record of every component goes here (after being published).
-  std::function<void(const Component&, const EventRecord&)> on_event;
+  std::function<void(const EventRecord&)> on_event;
+  // DDS Security: the directory of `gondola security init`; the identity is the process's name.
+  std::string security_dir;
   // Also listen to every process's heartbeats, task timing and link counts (a monitor's view).
   bool watch_health = false;
 };
@@ -134,11 +137,14 @@ class Bridge {
   void route_parameter_sets();
   void send_parameter_acks();
   void publish_events();
+  void publish_security_denials();
+  void write_event(const EventRecord& record);
   void publish_links();
   void watch_health();
 
   Assembly& assembly_;
   BridgeOptions options_;
+  std::unique_ptr<SecurityWatch> security_watch_;  // with security on; declared first: outlives the participant
   Participant participant_;
   std::vector<OutEndpoint> out_;
   std::vector<InEndpoint> in_;

@@ -116,7 +116,7 @@ uint64_t TopicCatalog::changes() const {
   return changes_;
 }
 
-ListeningParticipant::ListeningParticipant(int domain, const std::string& name)
+ListeningParticipant::ListeningParticipant(const Domain& domain, const std::string& name)
     : participant(domain, name, "", &catalog) {
   catalog.ignore_participant(participant.raw()->guid().guidPrefix);
 }

@@ -56,7 +56,7 @@ class TopicCatalog final : public eprosima::fastdds::dds::DomainParticipantListe
 
 // A tools' participant: hears discovery from its first announcement on, and leaves itself out.
 struct ListeningParticipant {
-  ListeningParticipant(int domain, const std::string& name);
+  ListeningParticipant(const Domain& domain, const std::string& name);
   TopicCatalog catalog;  // declared first: it outlives the participant that calls it
   Participant participant;
 };

@@ -14,6 +14,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
+#include "runtime/dds/security.hpp"
+
 namespace gondola::dds {
 
 namespace {
@@ -34,9 +36,9 @@ void load_qos_profiles(const std::string& path) {
   g_loaded.insert(path);
 }
 
-Participant::Participant(int domain, const std::string& name, const std::string& qos_file,
+Participant::Participant(const Domain& domain, const std::string& name, const std::string& qos_file,
                          fdds::DomainParticipantListener* listener)
-    : domain_(domain) {
+    : domain_(domain.id), security_(domain.security) {
   load_qos_profiles(qos_file);
   profiles_ = !qos_file.empty();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -51,10 +53,11 @@ Participant::Participant(int domain, const std::string& name, const std::string&
     qos.transport().user_transports = {udp};
   }
   qos.name(name);
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos, listener,
+  add_security_properties(qos, domain.security);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_), qos, listener,
                                              fdds::StatusMask::none());
   if (!participant_)
-    throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(domain) +
+    throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(domain_) +
                              " (transport or security settings in " + (qos_file.empty() ? "defaults" : qos_file) + ")");
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -100,6 +103,14 @@ fdds::DataReader* Participant::reader(const std::string& topic_name, fdds::TypeS
   return reader_on(topic(topic_name, type.get_type_name(), [&] { return type; }), reliable, history_depth);
 }
 
+std::string Participant::refused(const std::string& what, const std::string& topic) const {
+  std::string text = "cannot create a DDS " + what + " on " + topic;
+  if (security_.on())
+    text += ": identity '" + security_.identity + "' may not " + (what == "writer" ? "publish" : "subscribe to") +
+            " it (its permissions: " + security_.dir + "/identities/" + security_.identity + "/permissions.xml)";
+  return text;
+}
+
 fdds::DataWriter* Participant::writer_on(fdds::Topic* t, bool reliable) {
   const std::string profile = reliable ? "gondola_command_writer" : "gondola_sampled_writer";
   fdds::DataWriterQos qos = publisher_->get_default_datawriter_qos();
@@ -116,7 +127,7 @@ fdds::DataWriter* Participant::writer_on(fdds::Topic* t, bool reliable) {
     }
   }
   fdds::DataWriter* w = publisher_->create_datawriter(t, qos);
-  if (!w) throw std::runtime_error("cannot create a DDS writer on " + t->get_name());
+  if (!w) throw std::runtime_error(refused("writer", t->get_name()));
   return w;
 }
 
@@ -145,7 +156,7 @@ fdds::DataReader* Participant::reader_on(fdds::Topic* t, bool reliable, int hist
     qos.resource_limits().max_instances = 1;
   }
   fdds::DataReader* r = subscriber_->create_datareader(t, qos);
-  if (!r) throw std::runtime_error("cannot create a DDS reader on " + t->get_name());
+  if (!r) throw std::runtime_error(refused("reader", t->get_name()));
   return r;
 }
 

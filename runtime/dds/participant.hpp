@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "runtime/dds/domain.hpp"
 #include "runtime/dds/glue.hpp"
 
 namespace eprosima::fastdds::dds {
@@ -26,7 +27,8 @@ void load_qos_profiles(const std::string& path);
 class Participant {
  public:
   // `listener` (optional, outliving the participant) hears discovery from the first announcement on.
-  Participant(int domain, const std::string& name, const std::string& qos_file,
+  // With domain.security on, it authenticates as that identity (runtime/dds/security.hpp).
+  Participant(const Domain& domain, const std::string& name, const std::string& qos_file,
               fdds::DomainParticipantListener* listener = nullptr);
   ~Participant();
   Participant(const Participant&) = delete;
@@ -46,6 +48,7 @@ class Participant {
   fdds::DataReader* reader(const std::string& topic, fdds::TypeSupport type, bool reliable, int history_depth = 0);
   fdds::DomainParticipant* raw() const { return participant_; }
   int domain() const { return domain_; }
+  bool secure() const { return security_.on(); }
 
  private:
   fdds::Topic* topic(const std::string& name, const std::string& type_name,
@@ -53,7 +56,11 @@ class Participant {
   fdds::DataWriter* writer_on(fdds::Topic* topic, bool reliable);
   fdds::DataReader* reader_on(fdds::Topic* topic, bool reliable, int history_depth = 0, bool late_joiner = false);
 
+  // Why an endpoint could not be made: with security, most likely its permissions.
+  std::string refused(const std::string& what, const std::string& topic) const;
+
   int domain_;
+  Security security_;
   bool profiles_ = false;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;

@@ -11,6 +11,7 @@
 
 #include "runtime/type_name.hpp"
 
+#include "runtime/dds/domain.hpp"
 #include "runtime/dds/topic_info.hpp"
 
 namespace gondola::dds {
@@ -18,7 +19,7 @@ namespace gondola::dds {
 // Listens on `domain` for up to `max_seconds` and returns every topic seen (sorted by name),
 // earlier once discovery has been quiet for `quiet_seconds` after something was found and every
 // participant seen has announced writers and readers.
-std::vector<TopicInfo> discover_topics(int domain, double max_seconds, double quiet_seconds = 1.0);
+std::vector<TopicInfo> discover_topics(const Domain& domain, double max_seconds, double quiet_seconds = 1.0);
 
 // The topic did not appear within the discovery time; `seen` lists the others, nearest name first.
 class TopicNotFound : public std::runtime_error {
@@ -42,7 +43,7 @@ struct TopicSample {
 class TopicSubscription {
  public:
   // Throws TopicNotFound if no writer or reader of `topic` shows up within `discovery_seconds`.
-  TopicSubscription(int domain, const std::string& topic, double discovery_seconds);
+  TopicSubscription(const Domain& domain, const std::string& topic, double discovery_seconds);
   ~TopicSubscription();
   TopicSubscription(const TopicSubscription&) = delete;
   TopicSubscription& operator=(const TopicSubscription&) = delete;
@@ -71,7 +72,7 @@ struct CommandOutcome {
 // acknowledgement topic a writer (matched status, not a guess).
 class Commander {
  public:
-  explicit Commander(int domain);
+  explicit Commander(const Domain& domain);
   ~Commander();
   Commander(const Commander&) = delete;
   Commander& operator=(const Commander&) = delete;

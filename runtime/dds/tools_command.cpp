@@ -11,6 +11,7 @@
 
 #include <gondola/msg/system.h>
 
+#include "runtime/bridge_plan.hpp"
 #include "runtime/clock.hpp"
 #include "runtime/dds/discovery.hpp"
 #include "runtime/dds/glue.hpp"
@@ -93,12 +94,13 @@ std::string components_seen(const std::vector<TopicInfo>& topics) {
 }  // namespace
 
 struct Commander::Impl {
-  explicit Impl(int domain) : p(domain, "gondola cmd") {}
+  explicit Impl(const Domain& domain) : p(domain, "gondola cmd") {}
 
   std::string not_matched(const std::string& what, double timeout_s) const {
     std::ostringstream m;
     m << "no " << what << " within " << timeout_s << " s on domain " << p.participant.domain()
-      << " (is the process running? components seen: " << components_seen(p.catalog.topics()) << ")";
+      << " (is the process running? components seen: " << components_seen(p.catalog.topics())
+      << (p.participant.secure() ? "" : "; if the deployment runs with DDS Security, add --security DIR") << ")";
     return m.str();
   }
 
@@ -218,7 +220,7 @@ struct Commander::Impl {
       throw std::invalid_argument("a parameter value has at most " + std::to_string(set.value().size() - 1) +
                                   " characters");
     const int64_t deadline = monotonic_ns() + seconds_ns(timeout_s);
-    const std::string set_topic = "gondola/parameter_set", ack_topic = "gondola/parameter_ack";
+    const std::string set_topic(kParameterSetTopic), ack_topic(kParameterAckTopic);
     fdds::DataWriter* writer = this->writer(set_topic, type_name_of<msg::ParameterSet>());
     fdds::DataReader* acks = ack_reader(ack_topic, type_name_of<msg::ParameterAck>(), deadline);
     CommandOutcome out;
@@ -254,7 +256,7 @@ struct Commander::Impl {
   std::map<std::string, uint64_t> seqs;
 };
 
-Commander::Commander(int domain) : impl_(std::make_unique<Impl>(domain)) {}
+Commander::Commander(const Domain& domain) : impl_(std::make_unique<Impl>(domain)) {}
 Commander::~Commander() = default;
 
 CommandOutcome Commander::send_command(const std::string& component, const std::string& port,

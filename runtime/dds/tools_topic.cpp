@@ -42,7 +42,7 @@ void wait_quiet(const TopicCatalog& catalog, int64_t quiet_ns, int64_t deadline_
 }
 }  // namespace
 
-std::vector<TopicInfo> discover_topics(int domain, double max_seconds, double quiet_seconds) {
+std::vector<TopicInfo> discover_topics(const Domain& domain, double max_seconds, double quiet_seconds) {
   ListeningParticipant p(domain, "gondola topic");
   wait_quiet(p.catalog, seconds_ns(quiet_seconds), monotonic_ns() + seconds_ns(max_seconds));
   return p.catalog.topics();
@@ -66,7 +66,7 @@ TopicNotFound::TopicNotFound(const std::string& topic, int domain, double second
     : std::runtime_error(not_found_text(topic, domain, seconds, seen_topics)), seen(std::move(seen_topics)) {}
 
 struct TopicSubscription::Impl {
-  Impl(int domain, const std::string& topic, double discovery_seconds) : p(domain, "gondola topic") {
+  Impl(const Domain& domain, const std::string& topic, double discovery_seconds) : p(domain, "gondola topic") {
     register_type_objects();
     std::optional<TopicInfo> info;
     if (!poll_until([&] { return (info = p.catalog.topic(topic)).has_value(); },
@@ -104,7 +104,7 @@ struct TopicSubscription::Impl {
   ftypes::DynamicData* data = nullptr;
 };
 
-TopicSubscription::TopicSubscription(int domain, const std::string& topic, double discovery_seconds)
+TopicSubscription::TopicSubscription(const Domain& domain, const std::string& topic, double discovery_seconds)
     : impl_(std::make_unique<Impl>(domain, topic, discovery_seconds)) {}
 
 TopicSubscription::~TopicSubscription() = default;

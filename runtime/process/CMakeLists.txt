@@ -13,6 +13,7 @@ add_library(gondola_process STATIC
   launcher.cpp
   report_json.cpp
   runner.cpp
+  security_init.cpp
   timing_reference.cpp)
 gondola_target_defaults(gondola_process)
 target_link_libraries(gondola_process PUBLIC gondola_runtime gondola_runtime_dds nlohmann_json::nlohmann_json)

@@ -22,6 +22,7 @@
 #include "runtime/process/report_json.hpp"
 #include "runtime/process/runner.hpp"
 #include "runtime/process/timing_reference.hpp"
+#include "runtime/dds/security.hpp"
 #include "runtime/assembly.hpp"
 #include "runtime/cpu_placement.hpp"
 #include "runtime/deployment.hpp"
@@ -63,6 +64,7 @@ std::vector<std::string> child_args(const LaunchOptions& o, const ProcessSpec& p
     std::snprintf(buf, sizeof buf, "%.9g", *o.duration_s + kBackstopS);
     a.insert(a.end(), {"--duration", buf});
   }
+  if (!o.security_dir.empty()) a.insert(a.end(), {"--security", o.security_dir});
   a.insert(a.end(), o.run_arguments.begin(), o.run_arguments.end());
   if (o.quiet) a.push_back("--quiet");
   return a;
@@ -224,6 +226,16 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
                                                          : "; hosts named by <process host=...>: " + known));
   }
   const int domain = options.domain >= 0 ? options.domain : spec.domain;
+  // Every process's identity is there before any starts (else the first would run unsecured
+  // peers' way while the next failed).
+  if (const std::string dir = options.security_dir.empty() ? spec.security_dir : options.security_dir; !dir.empty())
+    for (const Child& c : children) {
+      try {
+        dds::check_security_files({dir, c.spec->name});
+      } catch (const std::runtime_error& e) {
+        throw LaunchOptionError(e.what());
+      }
+    }
   std::error_code out_error;
   std::filesystem::create_directories(options.out_dir, out_error);
   if (out_error)

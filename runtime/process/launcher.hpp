@@ -24,6 +24,7 @@ struct LaunchOptions {
   std::string out_dir;               // each process writes out_dir/<process>/; the merged report out_dir/report.json
   std::string host;                  // only the processes of this host (empty: every process)
   int domain = -1;                   // DDS domain for every process (-1: the deployment's)
+  std::string security_dir;          // DDS Security for every process (empty: the deployment's, if it names one)
   std::vector<std::string> run_arguments;  // added to each process's `gondola run` (e.g. --scenario NAME)
   const Registry* registry = nullptr;      // the component types the deployment is checked against
   // Run after the deployment's own checks, before anything starts (e.g. a scenario's check);

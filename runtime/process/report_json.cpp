@@ -127,19 +127,19 @@ nlohmann::json component_metrics(const Component& component) {
   return j;
 }
 
-nlohmann::json event_json(const Component& component, const EventRecord& r) {
+nlohmann::json event_json(const EventRecord& r) {
   return {{"t_s", static_cast<double>(r.time_ns) * 1e-9},
-          {"component", component.name()},
+          {"component", std::string(text_of(r.component))},
           {"severity", severity_name(r.severity)},
           {"key", std::string(text_of(r.key))},
           {"count", r.count},
           {"text", std::string(text_of(r.text))}};
 }
 
-void print_event(const Component& component, const EventRecord& r) {
+void print_event(const EventRecord& r) {
   if (r.severity < Severity::warning) return;
   std::fprintf(stderr, "[%10.3f s] %s %s: %s", static_cast<double>(r.time_ns) * 1e-9, severity_name(r.severity),
-               component.name().c_str(), std::string(text_of(r.text)).c_str());
+               std::string(text_of(r.component)).c_str(), std::string(text_of(r.text)).c_str());
   if (r.count > 1) std::fprintf(stderr, " (x%u)", r.count);
   std::fprintf(stderr, "\n");
 }
@@ -150,8 +150,8 @@ std::size_t drain_events(const std::vector<Component*>& components, nlohmann::js
   for (auto* c : components) {
     while (c->events().records().pop(r)) {
       ++n;
-      log.push_back(event_json(*c, r));
-      if (!quiet) print_event(*c, r);
+      log.push_back(event_json(r));
+      if (!quiet) print_event(r);
     }
   }
   return n;

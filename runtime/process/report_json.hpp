@@ -21,9 +21,9 @@ nlohmann::json machine_description();
 // machine took from its CPU (steal, interrupts). `tasks` and `machine` as written above.
 std::string timing_note(const nlohmann::json& tasks, const nlohmann::json& machine);
 
-nlohmann::json event_json(const Component& component, const EventRecord& record);
+nlohmann::json event_json(const EventRecord& record);
 // "[  12.345 s] warning az: gyro stale (x3)" on stderr.
-void print_event(const Component& component, const EventRecord& record);
+void print_event(const EventRecord& record);
 
 // Moves queued event records of every component to stderr (warnings and worse, unless quiet)
 // and to `log` (all of them, as JSON objects). Returns how many it moved.

@@ -133,10 +133,11 @@ void run_realtime(Assembly& assembly, double duration_s, const RunOptions& optio
     bo.now_ns = [&executor] { return executor.now_ns(); };
     bo.realtime = [&executor] { return executor.realtime(); };
     bo.watch_health = !live.empty();
-    bo.on_event = [&](const Component& c, const EventRecord& r) {
+    bo.security_dir = options.security_dir.empty() ? assembly.spec().security_dir : options.security_dir;
+    bo.on_event = [&](const EventRecord& r) {
       std::lock_guard<std::mutex> lock(events_mutex);
-      events.push_back(event_json(c, r));
-      if (!options.quiet) print_event(c, r);
+      events.push_back(event_json(r));
+      if (!options.quiet) print_event(r);
     };
     bridge = std::make_unique<dds::Bridge>(assembly, bo);
     report["dds_domain"] = bo.domain;

@@ -21,6 +21,7 @@ struct RunOptions {
   std::string out_dir;       // empty: no files
   bool quiet = false;
   int domain = -1;           // DDS domain; -1: the deployment's
+  std::string security_dir;  // DDS Security (gondola security init); empty: the deployment's, if any
   bool dds = true;           // real time only: run the DDS bridge (cross-process ports, telemetry, commands)
   std::vector<RunObserver*> observers;  // not owned; prepared in order before start, finished after
 };

@@ -36,3 +36,10 @@ gondola_integration_test(describe_test TIMEOUT 60)
 # lost, the report's keys; never a latency bound. RUN_SERIAL: its streams beside other tests would
 # measure them, not the bench.
 gondola_integration_test(bench_latency_test TIMEOUT 120 LIBS nlohmann_json::nlohmann_json PROPERTIES RUN_SERIAL TRUE)
+
+# DDS Security (gondola security init, launch --security) on DDS domains 209 (secure) and 210
+# (unsecured, for the capture's control), with a tcpdump capture on loopback and the Cyclone DDS
+# peer of tests/interop as a participant without identity.
+gondola_integration_test(security_test TIMEOUT 240 LIBS nlohmann_json::nlohmann_json PROPERTIES RUN_SERIAL TRUE)
+target_compile_definitions(security_test PRIVATE CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>")
+add_dependencies(security_test cyclone_peer)
