@@ -127,6 +127,7 @@ void SecurityWatch::on_security_log(const std::string& message) {
   static const char* const kDenials[][2] = {
       {"Error validating remote permissions for ", "permissions refused"},
       {"Error checking remote participant ", "not allowed on this domain"},
+      {"Not receive remote permissions of participant ", "sent no permissions"},
       {"Error checking create remote writer ", "writer refused by its permissions"},
       {"Error checking create remote reader ", "reader refused by its permissions"},
   };

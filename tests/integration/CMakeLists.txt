@@ -39,7 +39,12 @@ gondola_integration_test(bench_latency_test TIMEOUT 120 LIBS nlohmann_json::nloh
 
 # DDS Security (gondola security init, launch --security) on DDS domains 209 (secure) and 210
 # (unsecured, for the capture's control), with a tcpdump capture on loopback and the Cyclone DDS
-# peer of tests/interop as a participant without identity.
+# peer of tests/interop as a participant without identity, and rogue_commander: the read-only
+# identity with permissions signed by a CA of its own.
 gondola_integration_test(security_test TIMEOUT 240 LIBS nlohmann_json::nlohmann_json PROPERTIES RUN_SERIAL TRUE)
-target_compile_definitions(security_test PRIVATE CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>")
-add_dependencies(security_test cyclone_peer)
+add_executable(rogue_commander rogue_commander.cpp)
+gondola_target_defaults(rogue_commander)
+target_link_libraries(rogue_commander PRIVATE gondola_msgs)
+target_compile_definitions(security_test PRIVATE CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>"
+                           ROGUE_COMMANDER="$<TARGET_FILE:rogue_commander>")
+add_dependencies(security_test cyclone_peer rogue_commander)

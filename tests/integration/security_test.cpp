@@ -2,6 +2,7 @@
 // `gondola launch --security` (three processes, real time, DDS domain 209), and on the ground:
 //   - the commanding identity's scan command is accepted and runs;
 //   - the read-only identity sees the telemetry, and cannot command (its middleware refuses);
+//     its holder granting itself commands with a CA of its own is refused and reported;
 //   - a participant without identity (gondola cmd without --security, and a Cyclone DDS peer)
 //     is not delivered anything: the mode does not change, and the flight side reports it;
 //   - a packet capture on loopback holds the telemetry in the clear (signed only) but not the
@@ -93,6 +94,35 @@ nlohmann::json mode_status(const std::string& tool_options) {
   return nlohmann::json::parse(r.out.substr(0, r.out.find('\n')));
 }
 
+// The read-only identity's key with permissions that let it command, signed by a CA of the
+// holder's own (and the governance re-signed by it, as its middleware needs): what an insider
+// with the read-only key could try. Returns rogue_commander's arguments after DOMAIN.
+std::string forge_commanding_permissions(const fs::path& keys, const fs::path& rogue) {
+  fs::create_directories(rogue);
+  const std::string ca = (rogue / "ca.pem").string(), ca_key = (rogue / "ca.key").string();
+  const auto sign = [&](const fs::path& in, const fs::path& out) {
+    return run_command("openssl smime -sign -text -in " + in.string() + " -out " + out.string() + " -signer " + ca +
+                       " -inkey " + ca_key);
+  };
+  const fs::path id = keys / "identities" / "ground-readonly";
+  std::string permissions = read_all(id / "permissions.xml");
+  permissions.replace(permissions.find("        <subscribe>"), 0,
+                      "        <publish><topics><topic>cmd/*</topic></topics></publish>\n");
+  std::ofstream(rogue / "permissions.xml") << permissions;
+  for (const auto& r : {run_command("openssl genpkey -algorithm EC -pkeyopt ec_paramgen_curve:P-256 -out " + ca_key),
+                        run_command("openssl req -x509 -new -key " + ca_key + " -days 2 -subj /CN=rogue -out " + ca),
+                        sign(keys / "governance.xml", rogue / "governance.p7s"),
+                        sign(rogue / "permissions.xml", rogue / "permissions.p7s")})
+    if (r.status != 0) return "openssl failed: " + r.out;
+  std::string args;
+  for (const fs::path& f : {keys / "ca.pem", id / "cert.pem", id / "key.pem", fs::path(ca), rogue / "governance.p7s",
+                            rogue / "permissions.p7s"}) {
+    args += ' ';
+    args += f.string();
+  }
+  return args;
+}
+
 class Security : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -143,6 +173,11 @@ TEST_F(Security, OnlyTheCommandingIdentityCommandsAndTheCommandIsNotPlaintext) {
   const auto readonly = run_command(kBin + " cmd mode stop --to modes --timeout 3" + as_readonly);
   EXPECT_NE(readonly.status, 0) << readonly.out;
   EXPECT_THAT(readonly.out, HasSubstr("'ground-readonly' may not publish"));
+  const std::string rogue_args = forge_commanding_permissions(keys, dir_ / "rogue");
+  ASSERT_EQ(rogue_args.rfind(" ", 0), 0u) << rogue_args;
+  const auto rogue = run_command(std::string(ROGUE_COMMANDER) + " 209" + rogue_args + " 3");
+  EXPECT_EQ(rogue.status, 0) << rogue.out;
+  EXPECT_THAT(rogue.out, HasSubstr("matched 0"));
   const auto cyclone = run_command(std::string(CYCLONE_PEER) + " command 209 0 4");
   EXPECT_NE(cyclone.status, 0) << cyclone.out;
   EXPECT_THAT(cyclone.out, HasSubstr("no reader of cmd/modes/command"));
@@ -165,8 +200,11 @@ TEST_F(Security, OnlyTheCommandingIdentityCommandsAndTheCommandIsNotPlaintext) {
       if (e["key"] == "participant_denied") denied.insert(e["text"].get<std::string>());
     std::string all;
     for (const auto& d : denied) all += d + "\n";
-    EXPECT_GE(denied.size(), 2u) << process << " did not report gondola cmd and the Cyclone peer:\n" << all;
+    EXPECT_GE(denied.size(), 3u) << process << " did not report gondola cmd, the rogue and the Cyclone peer:\n" << all;
     EXPECT_THAT(all, HasSubstr("'gondola cmd': no DDS Security identity")) << process;
+    EXPECT_THAT(all, ::testing::ContainsRegex("'rogue commander' \\(.*ground-readonly.*\\): permissions refused"))
+        << process << ":\n" << all;
+    if (std::string(process) == "pcm") std::printf("pcm reported:\n%s", all.c_str());
   }
   const auto& modes = report["processes"]["pcm"]["report"]["components"]["modes"];
   EXPECT_EQ(modes["commands_accepted"].get<double>(), 2.0) << "the scenario's and the ground's: " << modes.dump();

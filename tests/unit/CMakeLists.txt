@@ -75,3 +75,5 @@ gondola_unit_test(plant_consistency_test SOURCES plant_consistency_test.cpp LIBS
 gondola_unit_test(plant_allocation_test SOURCES plant_allocation_test.cpp LIBS gondola_sim)
 gondola_unit_test(scenario_file_test SOURCES scenario_file_test.cpp LIBS gondola_components)
 target_compile_definitions(scenario_file_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gondola_unit_test(security_init_test SOURCES security_init_test.cpp LIBS gondola_process gondola_components)
+target_compile_definitions(security_init_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
