@@ -13,6 +13,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Warnings are for our own code; generated IDL code gets its own (quieter) flags in idl/.
 set(GONDOLA_WARNINGS -Wall -Wextra)
 
+# `make test-sanitize`: every target (the generated IDL code too) under sanitizers, e.g.
+# -DGONDOLA_SANITIZE=address,undefined, or thread. Any finding stops the process (and fails its test).
+set(GONDOLA_SANITIZE "" CACHE STRING "sanitizers for every target: address,undefined | thread; empty: none")
+if(GONDOLA_SANITIZE)
+  add_compile_options(-fsanitize=${GONDOLA_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${GONDOLA_SANITIZE})
+endif()
+# Benchmarks measure; a sanitized build need not build them.
+option(GONDOLA_BENCHMARKS "build bench/" ON)
+
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -48,4 +58,6 @@ add_subdirectory(previews)
 gondola_components_finish()
 add_subdirectory(app)
 add_subdirectory(tests)
-add_subdirectory(bench)
+if(GONDOLA_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS      ?= 2
 DEMO_OUT  ?= $(BUILD_DIR)/demo-out
 
-.PHONY: all deps configure build demo test bench clean
+.PHONY: all deps configure build demo test test-sanitize bench clean
 
 all: build
 
@@ -25,9 +25,14 @@ demo: configure
 test: build
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 900
 
+# The tests again under ASan+UBSan (every unit and integration test) and TSan (the threaded parts),
+# in build-asan/ and build-tsan/: scripts/test-sanitize.sh.
+test-sanitize: deps
+	@scripts/test-sanitize.sh $(JOBS)
+
 # Every measurement side by side in one run, written to docs/performance.md (about 7 minutes).
 bench: build
 	@scripts/performance-report.sh $(BUILD_DIR) docs/performance.md
 
 clean:
-	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log
+	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log build-asan build-asan.configure.log build-tsan build-tsan.configure.log

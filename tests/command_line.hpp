@@ -4,7 +4,9 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <thread>
 
 namespace gondola::testing {
 
@@ -26,5 +28,24 @@ inline CommandResult run_command(const std::string& command_line) {
   r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
   return r;
 }
+
+// A command line run to its end on a thread of its own (a deployment while the test talks to it),
+// joined however the test ends, so that a failed assertion never leaves it running.
+class BackgroundCommand {
+ public:
+  explicit BackgroundCommand(std::string command_line)
+      : thread_([this, c = std::move(command_line)] { status_ = std::system(c.c_str()); }) {}
+  ~BackgroundCommand() { wait(); }
+  BackgroundCommand(const BackgroundCommand&) = delete;
+  BackgroundCommand& operator=(const BackgroundCommand&) = delete;
+  int wait() {  // its status as std::system gives it
+    if (thread_.joinable()) thread_.join();
+    return status_;
+  }
+
+ private:
+  int status_ = -1;  // declared first: set by the thread
+  std::thread thread_;
+};
 
 }  // namespace gondola::testing

@@ -13,6 +13,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 
 #include "runtime/dds/security.hpp"
 
@@ -37,7 +38,7 @@ void load_qos_profiles(const std::string& path) {
 }
 
 Participant::Participant(const Domain& domain, const std::string& name, const std::string& qos_file,
-                         fdds::DomainParticipantListener* listener)
+                         fdds::DomainParticipantListener* listener, bool joins_late)
     : domain_(domain.id), security_(domain.security) {
   load_qos_profiles(qos_file);
   profiles_ = !qos_file.empty();
@@ -54,6 +55,21 @@ Participant::Participant(const Domain& domain, const std::string& name, const st
   }
   qos.name(name);
   add_security_properties(qos, domain.security);
+  if (joins_late && domain.security.on()) {
+    // Fast DDS 2.9.1 matches the security handshake endpoints of a newly discovered participant
+    // through one shared scratch record, unlocked, from whichever thread received its announcement
+    // (multicast or unicast): two participants discovered at once can abort the process on an
+    // assertion (fixed upstream after 2.9; docs/platform-notes.md). A tool meets every process at
+    // once: it listens on unicast alone (one thread), announcing itself on the domain's multicast
+    // group, which every process answers to its unicast locator.
+    auto& builtin = qos.wire_protocol().builtin;
+    eprosima::fastrtps::rtps::Locator_t group;
+    eprosima::fastrtps::rtps::IPLocator::setIPv4(group, 239, 255, 0, 1);  // port 0: the domain's
+    builtin.initialPeersList.push_back(group);
+    builtin.metatrafficMulticastLocatorList.clear();
+    eprosima::fastrtps::rtps::Locator_t unicast;  // any address, the participant's own port
+    builtin.metatrafficUnicastLocatorList.push_back(unicast);
+  }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_), qos, listener,
                                              fdds::StatusMask::none());
   if (!participant_)

@@ -28,8 +28,10 @@ class Participant {
  public:
   // `listener` (optional, outliving the participant) hears discovery from the first announcement on.
   // With domain.security on, it authenticates as that identity (runtime/dds/security.hpp).
+  // `joins_late`: a ground tool's participant, which meets every process at once when it starts;
+  // with security it then hears discovery on one socket only (why: participant.cpp).
   Participant(const Domain& domain, const std::string& name, const std::string& qos_file,
-              fdds::DomainParticipantListener* listener = nullptr);
+              fdds::DomainParticipantListener* listener = nullptr, bool joins_late = false);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

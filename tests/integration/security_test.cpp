@@ -29,6 +29,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using gondola::testing::BackgroundCommand;
 using gondola::testing::run_command;
 using ::testing::HasSubstr;
 
@@ -153,8 +154,7 @@ TEST_F(Security, OnlyTheCommandingIdentityCommandsAndTheCommandIsNotPlaintext) {
   const std::string launch_cmd = kBin + " launch " + kDeploy + " --security " + keys.string() +
                                  " --scenario sine-scan-short --duration 40 --domain 209 --quiet --out " +
                                  out.string() + " > " + out.string() + ".log 2>&1";
-  int launch_status = -1;
-  std::thread launch([&] { launch_status = std::system(launch_cmd.c_str()); });
+  BackgroundCommand launch(launch_cmd);
   std::this_thread::sleep_for(std::chrono::seconds(7));
 
   const std::string as_ground = " --domain 209 --security " + keys.string();
@@ -188,7 +188,7 @@ TEST_F(Security, OnlyTheCommandingIdentityCommandsAndTheCommandIsNotPlaintext) {
   EXPECT_EQ(still["mode"], scanning["mode"]) << "a stop got through: " << still.dump();
   EXPECT_DOUBLE_EQ(still["center_az_deg"].get<double>(), kCenter);
 
-  launch.join();
+  const int launch_status = launch.wait();
   const std::string secure_capture = capture.finish();
   EXPECT_EQ(launch_status, 0) << "launcher log: " << out.string() << ".log";
   std::ifstream in(out / "report.json");
@@ -220,11 +220,10 @@ TEST_F(Security, OnlyTheCommandingIdentityCommandsAndTheCommandIsNotPlaintext) {
   ASSERT_TRUE(open_capture.listening()) << open_capture.error();
   const std::string run_cmd = kBin + " run " + kDeploy + " --process pcm --realtime --duration 12 --domain 210 --quiet > " +
                               dir_.string() + "/open.log 2>&1";
-  int run_status = -1;
-  std::thread pcm([&] { run_status = std::system(run_cmd.c_str()); });
+  BackgroundCommand pcm(run_cmd);
   std::this_thread::sleep_for(std::chrono::seconds(3));
   const auto open_scan = run_command(kBin + kScan + " --domain 210 --timeout 5");
-  pcm.join();
+  const int run_status = pcm.wait();
   EXPECT_NE(open_scan.status, 3) << "pcm did not answer: " << open_scan.out;
   EXPECT_NE(open_capture.finish().find(command_bytes()), std::string::npos)
       << "without security the command's bytes should be in the capture; the search is broken";

@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/dds/tools.hpp"
+#include "tests/command_line.hpp"
 
 namespace {
 
@@ -31,21 +32,8 @@ using ::testing::HasSubstr;
 
 constexpr int kDomain = 208;
 
-struct Ran {
-  int status = -1;
-  std::string out;
-};
-
-Ran run(const std::string& command) {
-  Ran r;
-  if (FILE* f = popen((command + " 2>&1").c_str(), "r")) {
-    char buf[4096];
-    while (std::size_t n = fread(buf, 1, sizeof buf, f)) r.out.append(buf, n);
-    const int s = pclose(f);
-    r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  }
-  return r;
-}
+using Ran = gondola::testing::CommandResult;
+const auto run = gondola::testing::run_command;
 
 bool periodic(const gondola::dds::TopicInfo& t) {
   if (t.writers.empty()) return false;  // command topics: gondola only reads them
@@ -61,8 +49,7 @@ TEST(CycloneInterop, EveryTopicOfTheDeploymentReadsThereAndItsStopCommandIsAckno
                                  "/deploy/sim-distributed.xml --scenario sine-scan-short --duration 35 --domain " +
                                  std::to_string(kDomain) + " --out " + out.string() + " --quiet > " + out.string() +
                                  ".log 2>&1";
-  int launch_status = -1;
-  std::thread launch([&] { launch_status = std::system(launch_cmd.c_str()); });
+  gondola::testing::BackgroundCommand launch(launch_cmd);
   std::this_thread::sleep_for(std::chrono::seconds(6));
 
   const auto topics = gondola::dds::discover_topics(kDomain, 10.0, 1.5);
@@ -97,8 +84,7 @@ TEST(CycloneInterop, EveryTopicOfTheDeploymentReadsThereAndItsStopCommandIsAckno
   EXPECT_EQ(stop.status, 0) << stop.out;
   EXPECT_THAT(stop.out, HasSubstr("accepted 1"));
 
-  launch.join();
-  EXPECT_EQ(launch_status, 0) << "launcher log: " << out.string() << ".log";
+  EXPECT_EQ(launch.wait(), 0) << "launcher log: " << out.string() << ".log";
   std::ifstream in(out / "report.json");
   ASSERT_TRUE(in) << "no report; launcher log: " << out.string() << ".log";
   const auto r = nlohmann::json::parse(in);

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# `make test-sanitize`: the tests again, built with sanitizers (any finding stops the process, so
+# its test fails):
+#   1. AddressSanitizer + UndefinedBehaviorSanitizer, every target, every unit and integration
+#      test (not the soak: its bar is a real-time figure of the optimised build);
+#   2. ThreadSanitizer, the tests of what shares data between threads: ports and their lock-free
+#      hand-offs, tasks and the real-time executor, events, the DDS bridge and commander.
+# Fast DDS itself is not instrumented; tests/sanitizers/ holds the suppressions, each with its why.
+#   scripts/test-sanitize.sh [JOBS]
+set -euo pipefail
+jobs=${1:-2}
+here=$(cd "$(dirname "$0")/.." && pwd)
+supp=$here/tests/sanitizers
+step() { echo "sanitize: $*" >&2; }
+
+configure() {  # DIR SANITIZERS
+  cmake -S "$here" -B "$1" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGONDOLA_SANITIZE="$2" -DGONDOLA_BENCHMARKS=OFF \
+    > "$1.configure.log" 2>&1 || { cat "$1.configure.log"; exit 1; }
+}
+
+step "1/2 AddressSanitizer + UndefinedBehaviorSanitizer: build (build-asan) ..."
+configure build-asan address,undefined
+cmake --build build-asan -j"$jobs"
+step "1/2 AddressSanitizer + UndefinedBehaviorSanitizer: every unit and integration test ..."
+ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1" \
+LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0" \
+UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp" \
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -LE soak
+
+tsan_tests=(runtime_port_test runtime_task_test runtime_rt_executor_test runtime_events_test runtime_fault_test
+            dds_command_test dds_fault_test)
+step "2/2 ThreadSanitizer: build (build-tsan): ${tsan_tests[*]} ..."
+configure build-tsan thread
+cmake --build build-tsan -j"$jobs" --target "${tsan_tests[@]}"
+step "2/2 ThreadSanitizer: run ..."
+for t in "${tsan_tests[@]}"; do
+  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp" \
+    "$(find build-tsan/tests -name "$t" -type f -perm -u+x | head -1)" --gtest_brief=1
+done
+step "done: no sanitizer finding"
