@@ -17,7 +17,7 @@ set(GONDOLA_WARNINGS -Wall -Wextra)
 # -DGONDOLA_SANITIZE=address,undefined, or thread. Any finding stops the process (and fails its test).
 set(GONDOLA_SANITIZE "" CACHE STRING "sanitizers for every target: address,undefined | thread; empty: none")
 if(GONDOLA_SANITIZE)
-  add_compile_options(-fsanitize=${GONDOLA_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=${GONDOLA_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${GONDOLA_SANITIZE})
 endif()
 # Benchmarks measure; a sanitized build need not build them.

@@ -5,7 +5,6 @@
 #include <array>
 #include <cstdint>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace gondola {
@@ -28,15 +27,15 @@ std::vector<PlannedEndpoint> bridge_plan(const Assembly& assembly);
 
 // The system's own topics every process's bridge writes, and those it reads (parameter commands;
 // the health topics, which a process with a console listens to).
-inline constexpr std::string_view kHeartbeatTopic = "gondola/heartbeat";
-inline constexpr std::string_view kTimingTopic = "gondola/timing";
-inline constexpr std::string_view kEventsTopic = "gondola/events";
-inline constexpr std::string_view kParameterSetTopic = "gondola/parameter_set";
-inline constexpr std::string_view kParameterAckTopic = "gondola/parameter_ack";
-inline constexpr std::string_view kLinksTopic = "gondola/links";
-inline constexpr std::array<std::string_view, 5> kSystemTopicsWritten = {kHeartbeatTopic, kTimingTopic, kEventsTopic,
-                                                                         kParameterAckTopic, kLinksTopic};
-inline constexpr std::array<std::string_view, 4> kSystemTopicsRead = {kParameterSetTopic, kHeartbeatTopic, kTimingTopic,
-                                                                      kLinksTopic};
+inline const std::string kHeartbeatTopic = "gondola/heartbeat";
+inline const std::string kTimingTopic = "gondola/timing";
+inline const std::string kEventsTopic = "gondola/events";
+inline const std::string kParameterSetTopic = "gondola/parameter_set";
+inline const std::string kParameterAckTopic = "gondola/parameter_ack";
+inline const std::string kLinksTopic = "gondola/links";
+inline const std::array<std::string, 5> kSystemTopicsWritten = {kHeartbeatTopic, kTimingTopic, kEventsTopic,
+                                                                  kParameterAckTopic, kLinksTopic};
+inline const std::array<std::string, 4> kSystemTopicsRead = {kParameterSetTopic, kHeartbeatTopic, kTimingTopic,
+                                                               kLinksTopic};
 
 }  // namespace gondola

@@ -14,7 +14,7 @@ namespace gondola {
 template <std::size_t N>
 void copy_text(std::array<char, N>& dst, std::string_view src) {
   const std::size_t n = src.size() < N - 1 ? src.size() : N - 1;
-  std::memcpy(dst.data(), src.data(), n);
+  if (n > 0) std::memcpy(dst.data(), src.data(), n);  // an empty view's data() may be null
   dst[n] = '\0';
 }
 

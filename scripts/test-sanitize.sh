@@ -14,7 +14,10 @@ supp=$here/tests/sanitizers
 step() { echo "sanitize: $*" >&2; }
 
 configure() {  # DIR SANITIZERS
-  cmake -S "$here" -B "$1" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGONDOLA_SANITIZE="$2" -DGONDOLA_BENCHMARKS=OFF \
+  # -O1 -g1: fast enough to run the tests, line numbers in the reports, and several times quicker to
+  # build here than -O2 -g (the generated IDL code dominates).
+  cmake -S "$here" -B "$1" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DCMAKE_C_FLAGS="-O1 -g1" \
+    -DGONDOLA_SANITIZE="$2" -DGONDOLA_BENCHMARKS=OFF \
     > "$1.configure.log" 2>&1 || { cat "$1.configure.log"; exit 1; }
 }
 
@@ -22,7 +25,10 @@ step "1/2 AddressSanitizer + UndefinedBehaviorSanitizer: build (build-asan) ..."
 configure build-asan address,undefined
 cmake --build build-asan -j"$jobs"
 step "1/2 AddressSanitizer + UndefinedBehaviorSanitizer: every unit and integration test ..."
-ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1" \
+# new_delete_type_mismatch=0: Fast DDS 2.9.1 deletes its statistics readers (StatisticsReaderImpl,
+# 64 bytes) through RTPSReader's destructor (56) at every participant's end; ours are watched by
+# -Wdelete-non-virtual-dtor (in -Wall). Suppressions cannot name a library for this check.
+ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0" \
 LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0" \
 UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp" \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -LE soak

@@ -100,18 +100,18 @@ Bridge::Bridge(Assembly& assembly, BridgeOptions options)
       add_inbound(static_cast<InputBase&>(*e.port), e.topic, e.external);
     }
   }
-  heartbeat_ = participant_.writer(std::string(kHeartbeatTopic), glue_for(type_name_of<msg::Heartbeat>(), "heartbeat"), false);
-  timing_ = participant_.writer(std::string(kTimingTopic), glue_for(type_name_of<msg::TaskTiming>(), "timing"), false);
-  events_ = participant_.writer(std::string(kEventsTopic), glue_for(type_name_of<msg::Event>(), "events"), true);
+  heartbeat_ = participant_.writer(kHeartbeatTopic, glue_for(type_name_of<msg::Heartbeat>(), "heartbeat"), false);
+  timing_ = participant_.writer(kTimingTopic, glue_for(type_name_of<msg::TaskTiming>(), "timing"), false);
+  events_ = participant_.writer(kEventsTopic, glue_for(type_name_of<msg::Event>(), "events"), true);
   parameter_ack_ =
-      participant_.writer(std::string(kParameterAckTopic), glue_for(type_name_of<msg::ParameterAck>(), "parameter_ack"), true);
+      participant_.writer(kParameterAckTopic, glue_for(type_name_of<msg::ParameterAck>(), "parameter_ack"), true);
   parameter_set_ =
-      participant_.reader(std::string(kParameterSetTopic), glue_for(type_name_of<msg::ParameterSet>(), "parameter_set"), true);
-  links_ = participant_.writer(std::string(kLinksTopic), glue_for(type_name_of<msg::TopicCounts>(), "links"), false);
+      participant_.reader(kParameterSetTopic, glue_for(type_name_of<msg::ParameterSet>(), "parameter_set"), true);
+  links_ = participant_.writer(kLinksTopic, glue_for(type_name_of<msg::TopicCounts>(), "links"), false);
   if (options_.watch_health) {
-    heartbeat_in_ = participant_.reader(std::string(kHeartbeatTopic), glue_for(type_name_of<msg::Heartbeat>(), "heartbeat"), false);
-    timing_in_ = participant_.reader(std::string(kTimingTopic), glue_for(type_name_of<msg::TaskTiming>(), "timing"), false);
-    links_in_ = participant_.reader(std::string(kLinksTopic), glue_for(type_name_of<msg::TopicCounts>(), "links"), false);
+    heartbeat_in_ = participant_.reader(kHeartbeatTopic, glue_for(type_name_of<msg::Heartbeat>(), "heartbeat"), false);
+    timing_in_ = participant_.reader(kTimingTopic, glue_for(type_name_of<msg::TaskTiming>(), "timing"), false);
+    links_in_ = participant_.reader(kLinksTopic, glue_for(type_name_of<msg::TopicCounts>(), "links"), false);
   }
 }
 

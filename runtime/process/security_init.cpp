@@ -23,11 +23,11 @@ std::vector<Grant> deployment_grants(const DeploymentSpec& spec, const Registry&
     const Assembly assembly(spec, registry, p.name, Threading::single_thread);
     Grant g{p.name, {}, {}};
     for (const PlannedEndpoint& e : bridge_plan(assembly)) (e.outgoing ? g.publish : g.subscribe).insert(e.topic);
-    for (std::string_view t : kSystemTopicsWritten) g.publish.insert(std::string(t));
-    for (std::string_view t : kSystemTopicsRead) g.subscribe.insert(std::string(t));
+    g.publish.insert(kSystemTopicsWritten.begin(), kSystemTopicsWritten.end());
+    g.subscribe.insert(kSystemTopicsRead.begin(), kSystemTopicsRead.end());
     grants.push_back(std::move(g));
   }
-  grants.push_back({kGroundCommanding, {"cmd/*", std::string(kParameterSetTopic)}, {"*"}});
+  grants.push_back({kGroundCommanding, {"cmd/*", kParameterSetTopic}, {"*"}});
   grants.push_back({kGroundReadOnly, {}, {"*"}});
   return grants;
 }
@@ -125,7 +125,7 @@ std::string governance_xml() {
     << "      <liveliness_protection_kind>SIGN</liveliness_protection_kind>\n"
     << "      <rtps_protection_kind>NONE</rtps_protection_kind>\n"
     << "      <topic_access_rules>\n"
-    << topic_rule("cmd/*", "ENCRYPT") << topic_rule(std::string(kParameterSetTopic).c_str(), "ENCRYPT")
+    << topic_rule("cmd/*", "ENCRYPT") << topic_rule(kParameterSetTopic.c_str(), "ENCRYPT")
     << topic_rule("*", "SIGN")
     << "      </topic_access_rules>\n"
     << "    </domain_rule>\n"
@@ -153,9 +153,10 @@ std::string permissions_xml(const Grant& g, const std::string& subject, const st
     << "</not_after></validity>\n"
     << "      <allow_rule>\n"
     << "        " << kAllDomains << "\n";
-  if (!g.publish.empty()) x << "        <publish>\n          <topics>\n" << topics(g.publish) << "          </topics>\n        </publish>\n";
-  if (!g.subscribe.empty())
-    x << "        <subscribe>\n          <topics>\n" << topics(g.subscribe) << "          </topics>\n        </subscribe>\n";
+  for (const auto& [kind, names] : {std::pair{"publish", &g.publish}, std::pair{"subscribe", &g.subscribe}})
+    if (!names->empty())
+      x << "        <" << kind << ">\n          <topics>\n" << topics(*names) << "          </topics>\n        </" << kind
+        << ">\n";
   x << "      </allow_rule>\n"
     << "      <default>DENY</default>\n"
     << "    </grant>\n"

@@ -39,7 +39,8 @@ const std::string kDeploy = std::string(GONDOLA_SOURCE_DIR) + "/deploy/sim-distr
 // The sine scan the ground commands: values no telemetry repeats in this order (centre,
 // amplitude, then acceleration, as ModeCommand holds them).
 constexpr double kCenter = 211.123456, kAmplitude = 33.3, kAccel = 0.7654321;
-const std::string kScan = " cmd mode sine_scan --center 211.123456 --amplitude 33.3 --accel 0.7654321 --el 40 --to modes";
+const std::string kScan =
+    " cmd mode sine_scan --center 211.123456 --amplitude 33.3 --accel 0.7654321 --el 40 --to modes";
 
 std::string command_bytes() {
   std::string b(24, '\0');
@@ -218,8 +219,9 @@ TEST_F(Security, OnlyTheCommandingIdentityCommandsAndTheCommandIsNotPlaintext) {
   // The same command without security, to one process: its bytes are on the wire.
   Capture open_capture(dir_ / "open.pcap");
   ASSERT_TRUE(open_capture.listening()) << open_capture.error();
-  const std::string run_cmd = kBin + " run " + kDeploy + " --process pcm --realtime --duration 12 --domain 210 --quiet > " +
-                              dir_.string() + "/open.log 2>&1";
+  const std::string run_cmd = kBin + " run " + kDeploy +
+                              " --process pcm --realtime --duration 12 --domain 210 --quiet > " + dir_.string() +
+                              "/open.log 2>&1";
   BackgroundCommand pcm(run_cmd);
   std::this_thread::sleep_for(std::chrono::seconds(3));
   const auto open_scan = run_command(kBin + kScan + " --domain 210 --timeout 5");

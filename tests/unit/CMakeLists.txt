@@ -72,7 +72,10 @@ gondola_unit_test(plant_reference_test SOURCES plant_reference_test.cpp LIBS gon
 gondola_unit_test(plant_fast_integrator_test SOURCES plant_fast_integrator_test.cpp LIBS gondola_sim)
 gondola_unit_test(state_nvector_test SOURCES state_nvector_test.cpp LIBS gondola_sim SUNDIALS::arkode SUNDIALS::nvecserial)
 gondola_unit_test(plant_consistency_test SOURCES plant_consistency_test.cpp LIBS gondola_sim)
-gondola_unit_test(plant_allocation_test SOURCES plant_allocation_test.cpp LIBS gondola_sim)
+# It interposes malloc itself, as a sanitizer's runtime does: the two cannot share a process.
+if(NOT GONDOLA_SANITIZE)
+  gondola_unit_test(plant_allocation_test SOURCES plant_allocation_test.cpp LIBS gondola_sim)
+endif()
 gondola_unit_test(scenario_file_test SOURCES scenario_file_test.cpp LIBS gondola_components)
 target_compile_definitions(scenario_file_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gondola_unit_test(security_init_test SOURCES security_init_test.cpp LIBS gondola_process gondola_components)
