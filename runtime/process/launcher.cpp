@@ -226,8 +226,8 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
                                                          : "; hosts named by <process host=...>: " + known));
   }
   const int domain = options.domain >= 0 ? options.domain : spec.domain;
-  // Every process's identity is there before any starts (else the first would run unsecured
-  // peers' way while the next failed).
+  // Every process's identity must be there: a missing one stops the launch before any process
+  // starts, not one process after the others are up.
   if (const std::string dir = options.security_dir.empty() ? spec.security_dir : options.security_dir; !dir.empty())
     for (const Child& c : children) {
       try {

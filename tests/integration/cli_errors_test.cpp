@@ -118,6 +118,19 @@ TEST(CliErrors, RealTimeOptionsOnSimulatedTimeAreRefusedNotIgnored) {
   expect_usage_error("run deploy/sim.xml --duration 0.1 --no-dds", "--no-dds applies to real time only");
 }
 
+TEST(CliErrors, SecurityWithoutItsKeysIsRefusedBeforeAnythingStarts) {
+  const std::string none = "/tmp/cli-errors-no-keys";
+  std::filesystem::remove_all(none);
+  // The launch names the first process without an identity and how to make them.
+  expect_usage_error("launch deploy/sim-distributed.xml --duration 1 --out /tmp/cli-errors-launch --security " + none,
+                     "no identity 'acs' in " + none + "/identities");
+  expect_usage_error("cmd mode stop --to modes --identity ground", "--identity ground needs --security DIR");
+  expect_usage_error("run deploy/sim.xml --duration 0.1 --security " + none, "--security applies to real time only");
+  const Result init = gondola("security init deploy/sim-distributed.xml");
+  EXPECT_EQ(init.status, 2) << init.out;
+  EXPECT_THAT(init.out, HasSubstr("--out DIR is required"));
+}
+
 TEST(CliErrors, ABusyHostOrALateLinkOfAScenarioIsSimulatedTimeOnly) {
   expect_usage_error("run deploy/sim.xml --realtime --no-dds --scenario sine-scan-busy-host --duration 0.1",
                      "<stall> models a busy host on simulated time; on real time take a CPU away with "
