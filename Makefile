@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS      ?= 2
 DEMO_OUT  ?= $(BUILD_DIR)/demo-out
 
-.PHONY: all deps configure build demo test test-sanitize bench clean
+.PHONY: all deps configure build demo test test-sanitize fuzz bench clean
 
 all: build
 
@@ -30,9 +30,15 @@ test: build
 test-sanitize: deps
 	@scripts/test-sanitize.sh $(JOBS)
 
+# libFuzzer over the input decoders (so far ISO 8601 times: tests/fuzz/README.md), clang-14 in
+# build-fuzz/, FUZZ_SECONDS each (scripts/fuzz.sh).
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@scripts/fuzz.sh $(FUZZ_SECONDS) $(JOBS)
+
 # Every measurement side by side in one run, written to docs/performance.md (about 7 minutes).
 bench: build
 	@scripts/performance-report.sh $(BUILD_DIR) docs/performance.md
 
 clean:
-	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log build-asan build-asan.configure.log build-tsan build-tsan.configure.log
+	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log build-asan build-asan.configure.log build-tsan build-tsan.configure.log build-fuzz build-fuzz.configure.log

@@ -14,6 +14,7 @@ packages=(
   iproute2 procps rt-tests
   cyclonedds-dev cyclonedds-tools
   openssl tcpdump
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()
