@@ -49,8 +49,8 @@ uint32_t count_option(const cli::Args& args, const std::string& name) {
 }
 
 int cmd_mode(const std::vector<std::string>& argv) {
-  std::set<std::string> options = kModeOptions;
-  options.insert({"--to", "--domain", "--security", "--identity", "--timeout"});
+  std::set<std::string> options = with_domain_options(kModeOptions);
+  options.insert({"--to", "--timeout"});
   cli::Args args(argv, {}, options);
   if (args.positional().size() != 1) throw cli::UsageError("expected one mode: stop, goto, sine_scan or science_scan");
   const std::string mode = args.positional()[0];
@@ -82,7 +82,7 @@ int cmd_mode(const std::vector<std::string>& argv) {
 }
 
 int cmd_pivot_mode(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {"--confirm"}, {"--to", "--domain", "--security", "--identity", "--timeout"});
+  cli::Args args(argv, {"--confirm"}, with_domain_options({"--to", "--timeout"}));
   if (args.positional().size() != 1) throw cli::UsageError("expected one pivot mode: velocity or torque");
   const std::string mode = args.positional()[0];
   if (mode != "velocity" && mode != "torque") throw cli::UsageError("unknown pivot mode " + mode + "; expected velocity or torque");
@@ -96,7 +96,7 @@ int cmd_pivot_mode(const std::vector<std::string>& argv) {
 }
 
 int cmd_elevation(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {}, {"--to", "--domain", "--security", "--identity", "--timeout"});
+  cli::Args args(argv, {}, with_domain_options({"--to", "--timeout"}));
   if (args.positional().size() != 1 || args.positional()[0] != "clear-abort")
     throw cli::UsageError("expected one elevation action: clear-abort");
   msg::ElevationCommand c;

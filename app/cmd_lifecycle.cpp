@@ -14,7 +14,7 @@ namespace gondola::app {
 namespace {
 
 int send_lifecycle(const std::vector<std::string>& argv, std::string_view what) {
-  cli::Args args(argv, {}, {"--domain", "--security", "--identity", "--timeout"});
+  cli::Args args(argv, {}, with_domain_options({"--timeout"}));
   const auto& pos = args.positional();
   const std::string example = "gondola " + std::string(what) + " az";
   if (pos.size() != 1) throw cli::UsageError("expected: COMPONENT, e.g. " + example);

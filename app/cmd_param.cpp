@@ -10,7 +10,7 @@
 namespace gondola::app {
 
 int cmd_param(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {}, {"--domain", "--security", "--identity", "--timeout"});
+  cli::Args args(argv, {}, with_domain_options({"--timeout"}));
   const auto& pos = args.positional();
   if (pos.empty() || pos[0] != "set") throw cli::UsageError("expected: set COMPONENT NAME VALUE");
   if (pos.size() != 4) throw cli::UsageError("expected: set COMPONENT NAME VALUE, e.g. set modes max_accel_dps2 0.9");

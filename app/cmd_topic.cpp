@@ -45,7 +45,7 @@ std::string reliability_of(const dds::TopicInfo& t) {
 }
 
 int topic_list(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {"--verbose"}, {"--domain", "--security", "--identity", "--seconds"});
+  cli::Args args(argv, {"--verbose"}, with_domain_options({"--seconds"}));
   if (!args.positional().empty()) throw cli::UsageError("unexpected argument " + args.positional()[0]);
   const dds::Domain domain = tool_domain(args, kWatchingIdentity);
   const double seconds = args.number_in("--seconds", 3.0, 0.1, 600.0);
@@ -76,7 +76,7 @@ int topic_list(const std::vector<std::string>& argv) {
 }
 
 int topic_echo(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {}, {"--domain", "--security", "--identity", "--count", "--seconds", "--discovery"});
+  cli::Args args(argv, {}, with_domain_options({"--count", "--seconds", "--discovery"}));
   if (args.positional().size() != 1) throw cli::UsageError("expected one topic name, e.g. plant/pointing (gondola topic list shows them)");
   const dds::Domain domain = tool_domain(args, kWatchingIdentity);
   const long count = args.integer_in("--count", 0, 0, 1'000'000'000);  // 0: no limit
@@ -123,7 +123,7 @@ void print_rate(const char* label, const dds::RateSummary& r) {
 }
 
 int topic_hz(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {}, {"--domain", "--security", "--identity", "--seconds", "--discovery"});
+  cli::Args args(argv, {}, with_domain_options({"--seconds", "--discovery"}));
   if (args.positional().size() != 1) throw cli::UsageError("expected one topic name, e.g. plant/pointing (gondola topic list shows them)");
   const dds::Domain domain = tool_domain(args, kWatchingIdentity);
   const double seconds = args.number_in("--seconds", 0.0, 0.0, 1e7);

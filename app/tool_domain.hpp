@@ -4,6 +4,7 @@
 // --security DIR (else GONDOLA_SECURITY) and --identity NAME (else GONDOLA_IDENTITY, else the
 // tool's least identity that can do its job: ground-readonly to watch, ground to command).
 #include <cstdlib>
+#include <set>
 #include <string>
 
 #include "app/cli.hpp"
@@ -13,6 +14,12 @@ namespace gondola::app {
 
 inline constexpr const char* kWatchingIdentity = "ground-readonly";
 inline constexpr const char* kCommandingIdentity = "ground";
+
+// A tool's own options, and those above that every ground tool takes.
+inline std::set<std::string> with_domain_options(std::set<std::string> options) {
+  options.insert({"--domain", "--security", "--identity"});
+  return options;
+}
 
 inline std::string option_or_env(const cli::Args& args, const char* option, const char* env) {
   std::string text = args.get_or(option, "");

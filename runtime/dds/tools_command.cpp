@@ -220,7 +220,7 @@ struct Commander::Impl {
       throw std::invalid_argument("a parameter value has at most " + std::to_string(set.value().size() - 1) +
                                   " characters");
     const int64_t deadline = monotonic_ns() + seconds_ns(timeout_s);
-    const std::string set_topic(kParameterSetTopic), ack_topic(kParameterAckTopic);
+    const std::string &set_topic = kParameterSetTopic, &ack_topic = kParameterAckTopic;
     fdds::DataWriter* writer = this->writer(set_topic, type_name_of<msg::ParameterSet>());
     fdds::DataReader* acks = ack_reader(ack_topic, type_name_of<msg::ParameterAck>(), deadline);
     CommandOutcome out;

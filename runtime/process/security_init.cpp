@@ -101,9 +101,50 @@ void make_key(const fs::path& key) {
   fs::permissions(key, fs::perms::owner_read | fs::perms::owner_write);
 }
 
+// Identities and permissions are valid this long; the CA ten times as long.
+constexpr int kValidityDays = 365;
+
+fs::path ca_key_of(const fs::path& dir) { return dir / "private" / "ca.key"; }
+
 void sign(const fs::path& dir, const fs::path& document, const fs::path& signed_document) {
   openssl({"smime", "-sign", "-text", "-in", document.string(), "-out", signed_document.string(), "-signer",
-           (dir / "ca.pem").string(), "-inkey", (dir / "private" / "ca.key").string()});
+           (dir / "ca.pem").string(), "-inkey", ca_key_of(dir).string()});
+}
+
+// Everything in `dir` (which exists and is empty): the CA, the governance, each identity.
+void make_all(const DeploymentSpec& spec, const std::vector<Grant>& grants, const fs::path& dir,
+              std::vector<std::string>& made) {
+  fs::create_directories(dir / "private");
+  fs::permissions(dir / "private", fs::perms::owner_all);
+  const fs::path ca_key = ca_key_of(dir);
+  make_key(ca_key);
+  openssl({"req", "-x509", "-new", "-key", ca_key.string(), "-sha256", "-days", std::to_string(10 * kValidityDays),
+           "-subj", "/O=gondola/CN=gondola " + spec.name + " CA", "-out", (dir / "ca.pem").string()});
+  write_file(dir / "governance.xml", governance_xml());
+  sign(dir, dir / "governance.xml", dir / "governance.p7s");
+
+  const std::time_t now = std::time(nullptr);
+  for (const Grant& g : grants) {
+    const dds::SecurityFiles f = dds::security_files({dir.string(), g.identity});
+    const fs::path id = fs::path(f.certificate).parent_path();
+    fs::create_directories(id);
+    make_key(f.private_key);
+    const fs::path request = id / "cert.csr";
+    openssl({"req", "-new", "-key", f.private_key, "-subj", "/O=gondola/CN=" + g.identity, "-out", request.string()});
+    openssl({"x509", "-req", "-in", request.string(), "-CA", f.ca, "-CAkey", ca_key.string(), "-CAcreateserial",
+             "-CAserial", (dir / "private" / "ca.srl").string(), "-days", std::to_string(kValidityDays), "-sha256",
+             "-out", f.certificate});
+    fs::remove(request);
+    // The subject as Fast DDS compares it with the grant's (RFC 2253, most significant last).
+    std::string subject = openssl({"x509", "-in", f.certificate, "-noout", "-subject", "-nameopt", "RFC2253"});
+    subject = subject.substr(subject.find('=') + 1);
+    while (!subject.empty() && (subject.back() == '\n' || subject.back() == ' ')) subject.pop_back();
+    const fs::path permissions = id / "permissions.xml";
+    write_file(permissions,
+               permissions_xml(g, subject, utc_text(now - 3600), utc_text(now + kValidityDays * 86400)));
+    sign(dir, permissions, f.permissions);
+    made.push_back(g.identity);
+  }
 }
 
 }  // namespace
@@ -171,37 +212,18 @@ std::vector<std::string> init_security(const DeploymentSpec& spec, const Registr
   if (fs::exists(dir) && !(fs::is_directory(dir) && fs::is_empty(dir)))
     throw std::runtime_error("--out " + out + " exists and is not empty; security init never overwrites keys: "
                              "name a new directory (to rotate every key, make a new one and deploy it)");
-  fs::create_directories(dir / "private");
-  fs::permissions(dir / "private", fs::perms::owner_all);
-
-  const std::time_t now = std::time(nullptr);
-  const std::string days = "365";
-  make_key(dir / "private" / "ca.key");
-  openssl({"req", "-x509", "-new", "-key", (dir / "private" / "ca.key").string(), "-sha256", "-days", "3650", "-subj",
-           "/O=gondola/CN=gondola " + spec.name + " CA", "-out", (dir / "ca.pem").string()});
-  write_file(dir / "governance.xml", governance_xml());
-  sign(dir, dir / "governance.xml", dir / "governance.p7s");
-
+  const bool existed = fs::exists(dir);
   std::vector<std::string> made;
-  for (const Grant& g : grants) {
-    const dds::SecurityFiles f = dds::security_files({out, g.identity});
-    const fs::path id = fs::path(f.certificate).parent_path();
-    fs::create_directories(id);
-    make_key(f.private_key);
-    const fs::path request = id / "cert.csr";
-    openssl({"req", "-new", "-key", f.private_key, "-subj", "/O=gondola/CN=" + g.identity, "-out", request.string()});
-    openssl({"x509", "-req", "-in", request.string(), "-CA", f.ca, "-CAkey", (dir / "private" / "ca.key").string(),
-             "-CAcreateserial", "-CAserial", (dir / "private" / "ca.srl").string(), "-days", days, "-sha256", "-out",
-             f.certificate});
-    fs::remove(request);
-    // The subject as Fast DDS compares it with the grant's (RFC 2253, most significant last).
-    std::string subject = openssl({"x509", "-in", f.certificate, "-noout", "-subject", "-nameopt", "RFC2253"});
-    subject = subject.substr(subject.find('=') + 1);
-    while (!subject.empty() && (subject.back() == '\n' || subject.back() == ' ')) subject.pop_back();
-    const fs::path permissions = id / "permissions.xml";
-    write_file(permissions, permissions_xml(g, subject, utc_text(now - 3600), utc_text(now + 365 * 86400)));
-    sign(dir, permissions, f.permissions);
-    made.push_back(g.identity);
+  try {
+    make_all(spec, grants, dir, made);
+  } catch (...) {
+    // Half a key directory is worse than none: leave it as it was.
+    if (existed) {
+      for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
+    } else {
+      fs::remove_all(dir);
+    }
+    throw;
   }
   return made;
 }

@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -123,6 +124,22 @@ TEST(SecurityInitDirectory, ANonEmptyDirectoryIsRefusedAndLeftAsItWas) {
   EXPECT_EQ(kept, "an older CA");
   EXPECT_FALSE(fs::exists(dir / "identities"));
   fs::remove_all(dir);
+}
+
+TEST(SecurityInitDirectory, AFailureHalfWayLeavesNoHalfMadeDirectory) {
+  const fs::path dir = fs::temp_directory_path() / ("gondola-security-half-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const DeploymentSpec spec = load_checked_deployment(kDeploy, all_components());
+  const std::string path = std::getenv("PATH");
+  ::setenv("PATH", "/nonexistent", 1);  // openssl cannot be found: the first key fails
+  try {
+    init_security(spec, all_components(), dir.string());
+    ADD_FAILURE() << "made keys without openssl";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("openssl"));
+  }
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_FALSE(fs::exists(dir));
 }
 
 TEST(SecurityFiles, AMissingIdentityOrFileIsNamedWithHowToMakeIt) {
