@@ -2,6 +2,7 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "runtime/lockstep_plan.hpp"
 #include "runtime/process/launcher.hpp"
 #include "runtime/process/timing_reference.hpp"
 #include "runtime/registry.hpp"
@@ -54,7 +55,7 @@ void print_launch_summary(const nlohmann::json& r, const std::string& out_dir) {
 }  // namespace
 
 int cmd_launch(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {"--quiet"},
+  cli::Args args(argv, {"--quiet", "--sim-time"},
                  {"--duration", "--out", "--host", "--domain", "--scenario", "--stop-timeout", "--probe", "--security"});
   if (args.positional().size() != 1) throw cli::UsageError("expected one deployment file");
   LaunchOptions o;
@@ -65,19 +66,34 @@ int cmd_launch(const std::vector<std::string>& argv) {
   if (domain < -1 || domain > 232) throw cli::UsageError("--domain must be a DDS domain id in 0..232");
   o.domain = static_cast<int>(domain);
   o.security_dir = args.get_or("--security", "");
+  o.sim_time = args.flag("--sim-time");
   o.registry = &all_components();
   o.summary_keys = {"az", "rw", "el", "figures", "scenario", "sim_time_s"};
   if (auto scenario = args.get("--scenario")) {
     o.run_arguments = {"--scenario", *scenario};
-    o.check_before_start = [name = *scenario](const DeploymentSpec& spec) {
+    o.check_before_start = [name = *scenario, sim_time = o.sim_time](const DeploymentSpec& spec) {
       const auto sc = closed_loop::load_scenario(closed_loop::resolve_scenario(name, spec.file));
       closed_loop::check_scenario(sc, spec, all_components());
-      closed_loop::check_scenario_for_real_time(sc);
+      if (sim_time) {
+        closed_loop::check_scenario_for_lockstep(sc, spec);
+      } else {
+        closed_loop::check_scenario_for_real_time(sc);
+      }
+    };
+  }
+  if (o.sim_time) {
+    const std::function<void(const DeploymentSpec&)> scenario_check = o.check_before_start;
+    o.check_before_start = [scenario_check](const DeploymentSpec& spec) {
+      check_lockstep(spec);
+      if (scenario_check) scenario_check(spec);
     };
   }
   o.quiet = args.flag("--quiet");
   o.stop_timeout_s = args.number_in("--stop-timeout", 5, 0.1, 600);
   o.probe_s = args.number_in("--probe", 0, 0, 600);
+  if (o.sim_time && (o.probe_s > 0 || !o.security_dir.empty()))
+    throw cli::UsageError(std::string(o.probe_s > 0 ? "--probe measures real time" : "--security is not carried on the lockstep's topic yet") +
+                          "; leave it out with --sim-time");
   o.out_dir = args.get_or("--out", "launch-out");
   nlohmann::json report;
   try {

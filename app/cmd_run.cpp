@@ -51,7 +51,8 @@ std::string scenarios_help() {
 }
 
 int cmd_run(const std::vector<std::string>& argv) {
-  cli::Args args(argv, {"--realtime", "--quiet", "--no-dds"}, {"--duration", "--out", "--process", "--domain", "--scenario", "--security"});
+  cli::Args args(argv, {"--realtime", "--sim-time", "--quiet", "--no-dds"},
+                 {"--duration", "--out", "--process", "--domain", "--scenario", "--security"});
   if (args.positional().size() != 1 || args.positional()[0].empty())
     throw cli::UsageError("expected one deployment file, e.g. deploy/sim.xml");
   RunOptions o;
@@ -59,11 +60,19 @@ int cmd_run(const std::vector<std::string>& argv) {
   if (args.get("--duration")) o.duration_s = args.number_in("--duration", 10.0, 1e-6, 1e7);
   const std::string scenario = args.get_or("--scenario", "");
   o.realtime = args.flag("--realtime");
-  // Simulated time runs without DDS: these would be silently ignored there.
-  for (const char* realtime_only : {"--domain", "--no-dds", "--security"})
-    if ((args.get(realtime_only) || args.flag(realtime_only)) && !o.realtime)
-      throw cli::UsageError(std::string(realtime_only) + " applies to real time only: add --realtime, or leave it out");
+  o.lockstep = args.flag("--sim-time");
   o.process = args.get_or("--process", "");
+  if (o.lockstep && (o.realtime || o.process.empty()))
+    throw cli::UsageError("--sim-time runs one process of a deployment in lockstep with the others: give --process "
+                          "NAME and leave out --realtime (gondola launch DEPLOY --sim-time starts them all)");
+  // Simulated time runs without DDS (but for the lockstep's own): these would be silently ignored there.
+  for (const char* realtime_only : {"--domain", "--no-dds", "--security"}) {
+    const bool given = args.get(realtime_only) || args.flag(realtime_only);
+    if (given && !o.realtime && !(o.lockstep && std::string(realtime_only) == "--domain"))
+      throw cli::UsageError(std::string(realtime_only) + " applies to real time only" +
+                            (o.lockstep ? std::string(" (a lockstep run on simulated time has no bridge)")
+                                        : ": add --realtime, or leave it out"));
+  }
   o.quiet = args.flag("--quiet");
   o.domain = static_cast<int>(args.integer_in("--domain", -1, 0, 232));
   o.dds = !args.flag("--no-dds");

@@ -6,24 +6,29 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
       {"run", "run a deployment (or one process of it) on simulated or real time",
        "usage: gondola run DEPLOY.xml [--scenario NAME] [--duration S] [--out DIR] [--realtime] [--process NAME]\n"
-       "                  [--domain N] [--no-dds] [--quiet]\n"
+       "                  [--sim-time] [--domain N] [--no-dds] [--quiet]\n"
        "  --scenario NAME a scenario of sim/scenarios/ (or a file): timed commands, parameters, duration\n"
        "  --duration S   how long to run (simulated or wall seconds; default: the scenario's, else 10)\n"
        "  --out DIR      write DIR/report.json (and figures, where the run makes them)\n"
        "  --realtime     run on the real-time executor against the wall clock (default: simulated time)\n"
        "  --process NAME run only that process of the deployment\n"
-       "  --domain N     DDS domain (real time; default: the deployment's)\n"
+       "  --sim-time     with --process: simulated time in lockstep with the deployment's other processes\n"
+       "                 over DDS (what gondola launch --sim-time starts in each; docs/lockstep.md)\n"
+       "  --domain N     DDS domain (real time, --sim-time; default: the deployment's)\n"
        "  --security DIR DDS Security directory (real time; default: the deployment's security=, else off)\n"
        "  --no-dds       real time without the DDS bridge (no cross-process ports, telemetry or commands)\n"
        "  --quiet        no progress or event lines on stderr",
        cmd_run},
       {"launch", "start every process of a deployment as its own OS process, supervised",
        "usage: gondola launch DEPLOY.xml [--duration S] [--out DIR] [--host NAME] [--domain N] [--scenario NAME]\n"
-       "                     [--stop-timeout S] [--probe S] [--quiet]\n"
+       "                     [--sim-time] [--stop-timeout S] [--probe S] [--quiet]\n"
        "  runs `gondola run DEPLOY.xml --process P --realtime` for each <process> (or each of --host NAME),\n"
        "  forwards their stderr as [P] lines, stops them in reverse order on SIGINT/SIGTERM (SIGKILL after\n"
        "  --stop-timeout), restarts them as their restart= policy says, and writes DIR/report.json\n"
        "  (default DIR: launch-out) with each process's report and exit status.\n"
+       "  --sim-time   every process on simulated time, advancing in lockstep over DDS: the numbers of\n"
+       "               `gondola run` of the same graph, bit for bit, as fast as the slowest allows; a\n"
+       "               process that ends early stops the run, which then has no result (docs/lockstep.md)\n"
        "  --domain N   DDS domain for every process, so that launches side by side never meet\n"
        "  --security DIR  DDS Security for every process (gondola security init; default: the deployment's)\n"
        "  --probe S    first run a bare task like the fastest real-time one (gondola bench timing) and\n"

@@ -5,18 +5,23 @@
      deploy/sim-distributed.xml (acs, pcm and a monitor, over DDS): the two differ only in where
      each component runs. stale_ms is the limit a link between processes needs (its samples come at
      120 Hz over DDS); in one process the samples are never that old, so it changes nothing there.
+     latency_ticks="1" marks every link between the 13 kHz task and the 120 Hz frame (acs and pcm
+     in the distributed deployment): on simulated time each sample arrives one period of its
+     writer after it was written - the frame's commands take effect at the next frame, the 13 kHz
+     side's state reaches the frame 77 us late - in one process as in the lockstep of processes
+     (gondola launch, option sim-time), so the two give the same numbers. Real time has DDS's own latency.
      Telemetry taps publish over DDS only, when a process runs with its bridge. -->
 <wiring>
   <!-- azimuth: gyros -> RW loop -> RW drive; pivot from the RW state and the RW loop's DAC level -->
   <connect from="plant.gyro" to="az.gyro"/>
-  <connect from="modes.az_rate_request" to="az.rate_request" stale_ms="50"/>
+  <connect from="modes.az_rate_request" to="az.rate_request" stale_ms="50" latency_ticks="1"/>
   <connect from="az.rw_command" to="plant.rw_command"/>
-  <connect from="plant.rw_state" to="pivot.rw_state" stale_ms="100"/>
-  <connect from="az.telemetry" to="pivot.az_loop" stale_ms="100"/>
+  <connect from="plant.rw_state" to="pivot.rw_state" stale_ms="100" latency_ticks="1"/>
+  <connect from="az.telemetry" to="pivot.az_loop" stale_ms="100" latency_ticks="1"/>
   <connect from="modes.az_rate_request" to="pivot.rate_request"/>
-  <connect from="pivot.pivot_command" to="plant.pivot_command" stale_ms="100"/>
+  <connect from="pivot.pivot_command" to="plant.pivot_command" stale_ms="100" latency_ticks="1"/>
   <!-- observing modes -->
-  <connect from="plant.pointing" to="modes.pointing"/>
+  <connect from="plant.pointing" to="modes.pointing" latency_ticks="1"/>
   <connect from="sky.sky" to="modes.sky"/>
   <connect from="scenario.mode_command" to="modes.command"/>
   <connect from="modes.ack" to="scenario.mode_ack"/>
@@ -24,15 +29,15 @@
   <connect from="modes.track" to="hwp.track"/>
   <!-- elevation -->
   <connect from="modes.el_request" to="el.request"/>
-  <connect from="plant.encoders" to="el.encoders" stale_ms="100"/>
-  <connect from="el.pulse_command" to="plant.el_command" stale_ms="100"/>
+  <connect from="plant.encoders" to="el.encoders" stale_ms="100" latency_ticks="1"/>
+  <connect from="el.pulse_command" to="plant.el_command" stale_ms="100" latency_ticks="1"/>
   <!-- scoring, next to the plant -->
   <connect from="plant.truth" to="scorer.truth"/>
   <connect from="plant.gyro" to="scorer.gyro"/>
-  <connect from="modes.az_rate_request" to="scorer.az_request"/>
-  <connect from="modes.status" to="scorer.mode_status"/>
-  <connect from="modes.el_request" to="scorer.el_request"/>
-  <connect from="el.status" to="scorer.el_status"/>
+  <connect from="modes.az_rate_request" to="scorer.az_request" latency_ticks="1"/>
+  <connect from="modes.status" to="scorer.mode_status" latency_ticks="1"/>
+  <connect from="modes.el_request" to="scorer.el_request" latency_ticks="1"/>
+  <connect from="el.status" to="scorer.el_status" latency_ticks="1"/>
 
   <!-- telemetry for the ground (decimated) -->
   <telemetry port="az.telemetry" rate_hz="10"/>

@@ -8,7 +8,10 @@
   <process name="sim">
     <task name="fast" rate_hz="13000" priority="80">
       <component name="plant" type="GondolaPlant"/>
-      <component name="az" type="ReactionWheelLoop"/>
+      <component name="az" type="ReactionWheelLoop">
+        <!-- The pivot reads Pi_RW at its frame rate, as in sim-distributed.xml (the same graph). -->
+        <param name="telemetry_every_n">108</param>
+      </component>
       <component name="scorer" type="ClosedLoopScorer"/>
     </task>
     <task name="frame" rate_hz="120" priority="60">

@@ -111,6 +111,19 @@ void check_connections(const DeploymentSpec& spec, const Instances& instances, P
     }
     if (c.stale_ms && input->kind() != InputKind::Sampled)
       problems.push_back({c.where, "stale_ms applies to sampled inputs; " + c.to.str() + " is a command queue"});
+    if (c.latency_ticks > 0) {
+      const TaskSpec *from_task = nullptr, *to_task = nullptr;
+      spec.find_component(c.from.component, nullptr, &from_task);
+      spec.find_component(c.to.component, nullptr, &to_task);
+      if (input->kind() != InputKind::Sampled)
+        problems.push_back({c.where, "latency_ticks applies to sampled inputs; " + c.to.str() +
+                                         " is a command queue, which takes each command at its writer's step"});
+      else if (from_task == to_task)
+        problems.push_back({c.where, "latency_ticks on a connection inside task '" + from_task->name + "': " +
+                                         c.from.component + " and " + c.to.component +
+                                         " run one after the other in each step, so the link has no latency to "
+                                         "model; leave latency_ticks out, or place them in different tasks"});
+    }
     // Between processes a command queue reads reliably, and a reliable reader never hears a
     // best-effort writer: the output must deliver every sample, wherever the two run.
     if (input->kind() == InputKind::Queued && output->delivery() != Delivery::every)
@@ -198,8 +211,11 @@ Assembly::Assembly(const DeploymentSpec& spec, const Registry& registry, const s
       auto* out = static_cast<OutputBase*>(from->find_port(c.from.port));
       auto* in = static_cast<InputBase*>(to->find_port(c.to.port));
       const bool same_task = task_of(from->name()) == task_of(to->name());
-      out->connect(*in, same_task ? Link::same_task
-                                  : threading == Threading::thread_per_task ? Link::cross_thread : Link::same_thread);
+      const Link link = same_task ? Link::same_task
+                                  : threading == Threading::thread_per_task ? Link::cross_thread : Link::same_thread;
+      out->connect(*in, link);
+      // Real time has the transport's own latency; the lockstep link delays remote inputs itself.
+      if (link == Link::same_thread && c.latency_ticks > 0) in->delay(spec.latency_ns(c), 0, 0);
     } else if (from) {
       remote_.push_back(RemoteEndpoint{&c, from->find_port(c.from.port), true});
     } else {

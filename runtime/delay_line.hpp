@@ -1,5 +1,5 @@
 #pragma once
-// A late link on simulated time: each sample offered comes out latency plus a pseudo-random
+// A late link on simulated time: each sample its writer wrote comes out latency plus a pseudo-random
 // 0..jitter after it was written (its header stamp), never before the one offered ahead of it, so
 // late samples bunch as they do behind a stalled DDS link. Storage is allocated once.
 #include <algorithm>
@@ -15,6 +15,8 @@ class DelayLine {
  public:
   DelayLine(int64_t latency_ns, int64_t jitter_ns, uint64_t seed)
       : latency_ns_(latency_ns), jitter_ns_(jitter_ns), seed_(seed), slots_(kCapacity) {}
+  int64_t latency_ns() const { return latency_ns_; }
+  int64_t jitter_ns() const { return jitter_ns_; }
 
   void offer(const Sample& s) {
     const uint64_t h = hash_mix(seed_ ^ s.msg.header().seq());
@@ -38,7 +40,7 @@ class DelayLine {
   }
 
  private:
-  static constexpr std::size_t kCapacity = 256;  // a 13 kHz writer's 20 ms; older ones are dropped
+  static constexpr std::size_t kCapacity = 512;  // a 13 kHz writer's 39 ms; older ones are dropped
   struct Slot {
     Sample sample;
     int64_t due_ns = 0;

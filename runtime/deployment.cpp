@@ -58,6 +58,12 @@ const ComponentSpec* DeploymentSpec::find_component(const std::string& component
   return nullptr;
 }
 
+int64_t DeploymentSpec::latency_ns(const ConnectionSpec& connection) const {
+  const TaskSpec* task = nullptr;
+  if (connection.latency_ticks <= 0 || !find_component(connection.from.component, nullptr, &task)) return 0;
+  return task->rate.shortest_span_ns(static_cast<uint64_t>(connection.latency_ticks));
+}
+
 namespace {
 
 // The schema has checked every element and attribute before these run: they convert values and
@@ -164,7 +170,8 @@ void check_unique_names(Parser& p, DeploymentSpec& d) {
 void parse_wiring_element(Parser& p, xmlNode* ch, DeploymentSpec& d) {
   if (is_element(ch, "connect")) {
     d.connections.push_back(
-        ConnectionSpec{port_ref(p, ch, "from"), port_ref(p, ch, "to"), decimal(p, ch, "stale_ms"), p.where(ch)});
+        ConnectionSpec{port_ref(p, ch, "from"), port_ref(p, ch, "to"), decimal(p, ch, "stale_ms"),
+                       static_cast<int>(whole_or(p, ch, "latency_ticks", 0)), p.where(ch)});
   } else if (is_element(ch, "telemetry")) {
     d.telemetry.push_back(TelemetrySpec{port_ref(p, ch, "port"), decimal(p, ch, "rate_hz").value_or(1.0), p.where(ch)});
   }

@@ -76,6 +76,9 @@ struct ConnectionSpec {
   PortRef from;
   PortRef to;
   std::optional<double> stale_ms;  // overrides the input's own staleness limit
+  // On simulated time, each sample reaches the input this many periods of the writing task after
+  // it was written (as a link between processes delays it); real time has the transport's own.
+  int latency_ticks = 0;
   Where where;
 };
 
@@ -100,6 +103,9 @@ struct DeploymentSpec {
   // The process and task holding a component, or nullptr.
   const ComponentSpec* find_component(const std::string& name, const ProcessSpec** process = nullptr,
                                       const TaskSpec** task = nullptr) const;
+  // A connection's latency_ticks in ns: that many periods of the writer's task, rounded down so
+  // that a sample always arrives by the writer's latency_ticks-th next release. 0 if none.
+  int64_t latency_ns(const ConnectionSpec& connection) const;
 };
 
 // The fastest periodic task a deployment may ask for: the ceiling of task_rate_hz in

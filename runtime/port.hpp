@@ -91,8 +91,10 @@ class InputBase : public PortBase {
   // Simulated time: models a late link (as DDS between processes is): each sample reaches this
   // input latency_ns plus a pseudo-random 0..jitter_ns after it was written, never before the one
   // written ahead of it (so late samples bunch). Only on an input read in place from another
-  // task (Link::same_thread); false otherwise. Allocates; before start.
+  // task (Link::same_thread), or fed from another process on simulated time (the lockstep link);
+  // false otherwise. Allocates; before start.
   virtual bool delay(int64_t latency_ns, int64_t jitter_ns, uint64_t seed) = 0;
+  virtual bool delayed() const { return false; }
 
  protected:
   int64_t stale_after_ns_ = std::numeric_limits<int64_t>::max();
@@ -129,6 +131,9 @@ class OutputBase : public PortBase {
 };
 
 template <Message T>
+class Output;
+
+template <Message T>
 class Input final : public InputBase {
  public:
   Input(Component& owner, std::string name, int64_t stale_after_ns)
@@ -152,9 +157,6 @@ class Input final : public InputBase {
       // The channel says what is new: a writer in another process restarts its seq from 1.
       updated_ = channel_->read(local_);
     } else if (delay_) {
-      const uint64_t seq = source_->msg.header().seq();
-      if (source_->arrival_ns != kNever && seq != last_seq_) delay_->offer(*source_);
-      last_seq_ = seq;
       updated_ = delay_->pass(now_ns(), local_);
     } else {
       const uint64_t seq = current_->msg.header().seq();
@@ -174,17 +176,25 @@ class Input final : public InputBase {
   }
 
   // Wiring, done before start: read an output of the same thread in place ...
-  void bind_direct(const Stamped<T>* source, bool same_task) {
-    current_ = source_ = source;
+  void bind_direct(Output<T>& writer, bool same_task) {
+    writer_ = &writer;
+    current_ = &writer.latest();
     same_task_ = same_task;
   }
 
+  // A second call replaces the first (a scenario's late link over a connection's latency_ticks).
+  // An input fed from another process (remote: no writer here) is then fed with offer_delayed.
   bool delay(int64_t latency_ns, int64_t jitter_ns, uint64_t seed) override {
-    if (!source_ || same_task_ || channel_) return false;
-    delay_ = std::make_unique<DelayLine<Stamped<T>>>(latency_ns, jitter_ns, seed);
+    if (same_task_ || channel_ || (!writer_ && !connected())) return false;
+    auto line = std::make_unique<DelayLine<Stamped<T>>>(latency_ns, jitter_ns, seed);
+    if (writer_) writer_->replace_delay_line(delay_.get(), line.get());
+    delay_ = std::move(line);
     current_ = &local_;
     return true;
   }
+  bool delayed() const override { return delay_ != nullptr; }
+  // Every sample its writer in another process wrote, in order (the lockstep link's).
+  void offer_delayed(const Stamped<T>& sample) { delay_->offer(sample); }
   // ... or own a channel that one writer in another thread (an Output, or the DDS bridge) fills.
   TripleBuffer<Stamped<T>>& channel() {
     if (!channel_) channel_ = std::make_unique<TripleBuffer<Stamped<T>>>();
@@ -194,7 +204,7 @@ class Input final : public InputBase {
  private:
   Stamped<T> local_;
   const Stamped<T>* current_ = &local_;
-  const Stamped<T>* source_ = nullptr;
+  Output<T>* writer_ = nullptr;  // in this thread, read in place (or through delay_)
   std::unique_ptr<DelayLine<Stamped<T>>> delay_;
   std::unique_ptr<TripleBuffer<Stamped<T>>> channel_;
   uint64_t last_seq_ = 0;
@@ -248,6 +258,7 @@ class Output final : public OutputBase {
     latest_.arrival_ns = now_ns();
     for (auto* channel : channels_) channel->write(latest_);
     for (auto* queue : queues_) queue->push(latest_);
+    for (auto* line : delay_lines_) line->offer(latest_);
     for (auto& tap : taps_) tap.offer(latest_);
   }
 
@@ -273,7 +284,7 @@ class Output final : public OutputBase {
       if (link == Link::cross_thread) {
         channels_.push_back(&sampled->channel());
       } else {
-        sampled->bind_direct(&latest_, link == Link::same_task);
+        sampled->bind_direct(*this, link == Link::same_task);
       }
     } else if (auto* queued = dynamic_cast<QueuedInput<T>*>(&input)) {
       queued->mark_connected(full_name());
@@ -292,6 +303,13 @@ class Output final : public OutputBase {
   SpscQueue<Stamped<T>>& add_tap(std::size_t capacity, int64_t min_interval_ns = 0, Doorbell* bell = nullptr) {
     taps_.push_back(Tap{std::make_unique<SpscQueue<Stamped<T>>>(capacity), min_interval_ns, kNever, bell});
     return *taps_.back().queue;
+  }
+
+  // A delayed reader of this thread's (Input::delay) takes every sample, as a link between
+  // processes carries each one; `old` (if any) is the line it had before.
+  void replace_delay_line(DelayLine<Stamped<T>>* old, DelayLine<Stamped<T>>* line) {
+    std::erase(delay_lines_, old);
+    delay_lines_.push_back(line);
   }
 
  private:
@@ -315,6 +333,7 @@ class Output final : public OutputBase {
   bool has_safe_ = false;
   std::vector<TripleBuffer<Stamped<T>>*> channels_;
   std::vector<SpscQueue<Stamped<T>>*> queues_;
+  std::vector<DelayLine<Stamped<T>>*> delay_lines_;
   std::vector<Tap> taps_;
 };
 

@@ -50,6 +50,11 @@ int64_t Rate::release_ns(uint64_t k) const {
   return static_cast<int64_t>((2 * n + num_) / (2 * static_cast<__int128>(num_)));
 }
 
+int64_t Rate::shortest_span_ns(uint64_t n) const {
+  // Releases are rounded to the ns, so a span of n periods is floor(n * p) or one more.
+  return static_cast<int64_t>(static_cast<__int128>(n) * 1000000000 * den_ / num_);
+}
+
 uint64_t Rate::last_release_at_or_before(int64_t t_ns) const {
   if (t_ns <= 0) return 0;
   // Estimate, then correct by the rounding of release_ns.

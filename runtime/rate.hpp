@@ -18,6 +18,8 @@ class Rate {
   double hz() const { return static_cast<double>(num_) / static_cast<double>(den_); }
   int64_t release_ns(uint64_t k) const;  // round(k * 1e9 / rate)
   int64_t period_ns() const { return release_ns(1); }
+  // The shortest time from any release to the n-th after it: floor(n * 1e9 / rate).
+  int64_t shortest_span_ns(uint64_t n) const;
   // The last release index whose time is <= t_ns (t_ns >= 0).
   uint64_t last_release_at_or_before(int64_t t_ns) const;
   std::string str() const;

@@ -97,6 +97,30 @@ class Inbound {
   SequenceTracker sequence_;
 };
 
+// Simulated time across processes (runtime/dds/lockstep.hpp). A source takes every sample an
+// output writes (through a tap) and holds the latest one, so the link can send it only if a reader
+// in another process will still read it; samples travel as CDR bytes.
+class LockstepSource {
+ public:
+  virtual ~LockstepSource() = default;
+  // The next sample the output wrote since the last call, and its stamp; false when none is left.
+  virtual bool next(int64_t& stamp_ns) = 0;
+  // Keeps the sample `next` took as the held one (replacing the previous).
+  virtual void hold() = 0;
+  // Appends the held sample's CDR bytes to `out`; returns how many.
+  virtual std::size_t serialize_held(std::vector<uint8_t>& out) = 0;
+  virtual uint64_t dropped() const = 0;  // samples the tap refused: a window longer than it holds
+};
+
+// The other end: a remote writer's samples, decoded and handed, in order, to the delay line of
+// each input of this process that the writer feeds.
+class LockstepSink {
+ public:
+  virtual ~LockstepSink() = default;
+  virtual void feed(InputBase& port) = 0;  // a sampled input, delayed (Input::delay) before this
+  virtual bool deliver(const uint8_t* bytes, std::size_t size) = 0;  // false: not a sample of this type
+};
+
 struct TypeGlue {
   std::string type_name;   // "gondola::msg::GyroSample", as on the wire
   std::function<fdds::TypeSupport()> type_support;
@@ -108,6 +132,8 @@ struct TypeGlue {
       outbound;
   // A reader's glue, feeding no port yet (Inbound::feed adds them).
   std::function<std::unique_ptr<Inbound>(fdds::DataReader*, const std::string& topic)> inbound;
+  std::function<std::unique_ptr<LockstepSource>(OutputBase&)> lockstep_source;
+  std::function<std::unique_ptr<LockstepSink>()> lockstep_sink;
 };
 
 // Every message type's glue and TypeObject registration: defined by the message library

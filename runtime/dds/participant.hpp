@@ -12,6 +12,8 @@
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
 class DomainParticipantListener;
+class DataReaderListener;
+class DataWriterListener;
 class Publisher;
 class Subscriber;
 class Topic;
@@ -48,6 +50,13 @@ class Participant {
   // `history_depth` > 0 overrides the profile's (a ground tool reading a 13 kHz topic in bursts).
   fdds::DataWriter* writer(const std::string& topic, fdds::TypeSupport type, bool reliable);
   fdds::DataReader* reader(const std::string& topic, fdds::TypeSupport type, bool reliable, int history_depth = 0);
+  // Every sample, in order, however far behind a reader falls (KEEP_ALL: the writer waits rather
+  // than drop; VOLATILE), with each writer's liveliness leased for `lease_s` so a dead one is
+  // noticed in that time: the lockstep link's endpoints (runtime/dds/lockstep.hpp).
+  fdds::DataWriter* ordered_writer(const std::string& topic, const TypeGlue& glue, double lease_s,
+                                   fdds::DataWriterListener* listener);
+  fdds::DataReader* ordered_reader(const std::string& topic, const TypeGlue& glue, double lease_s,
+                                   fdds::DataReaderListener* listener);
   fdds::DomainParticipant* raw() const { return participant_; }
   int domain() const { return domain_; }
   bool secure() const { return security_.on(); }

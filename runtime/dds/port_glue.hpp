@@ -8,6 +8,10 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
 #include "runtime/dds/glue.hpp"
 #include "runtime/port.hpp"
 #include "runtime/type_name.hpp"
@@ -84,6 +88,67 @@ class PortInbound final : public Inbound {
   Stamped<T> sample_;
 };
 
+// CDR bytes of one sample and back, with the type's own serializer (buffers sized once).
+template <class T, class PubSub>
+class CdrCodec {
+ public:
+  CdrCodec() : payload_(type_.m_typeSize) {}
+  std::size_t append(T& msg, std::vector<uint8_t>& out) {
+    payload_.length = 0;
+    payload_.pos = 0;
+    if (!type_.serialize(&msg, &payload_)) throw std::runtime_error("cannot serialize a " + type_name_of<T>());
+    out.insert(out.end(), payload_.data, payload_.data + payload_.length);
+    return payload_.length;
+  }
+  bool decode(const uint8_t* bytes, std::size_t size, T& msg) {
+    if (size > payload_.max_size) return false;
+    std::copy(bytes, bytes + size, payload_.data);
+    payload_.length = static_cast<uint32_t>(size);
+    payload_.pos = 0;
+    return type_.deserialize(&payload_, &msg);
+  }
+
+ private:
+  PubSub type_;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload_;
+};
+
+template <class T, class PubSub>
+class PortLockstepSource final : public LockstepSource {
+ public:
+  // 4096 samples: 315 ms of a 13 kHz output, more than the longest window the link runs.
+  explicit PortLockstepSource(Output<T>& port) : tap_(port.add_tap(4096)) {}
+  bool next(int64_t& stamp_ns) override {
+    if (!tap_.pop(next_)) return false;
+    stamp_ns = next_.msg.header().stamp_ns();
+    return true;
+  }
+  void hold() override { held_ = next_; }
+  std::size_t serialize_held(std::vector<uint8_t>& out) override { return codec_.append(held_.msg, out); }
+  uint64_t dropped() const override { return tap_.dropped(); }
+
+ private:
+  SpscQueue<Stamped<T>>& tap_;
+  Stamped<T> next_, held_;
+  CdrCodec<T, PubSub> codec_;
+};
+
+template <class T, class PubSub>
+class PortLockstepSink final : public LockstepSink {
+ public:
+  void feed(InputBase& port) override { inputs_.push_back(&dynamic_cast<Input<T>&>(port)); }
+  bool deliver(const uint8_t* bytes, std::size_t size) override {
+    if (!codec_.decode(bytes, size, sample_.msg)) return false;
+    for (auto* in : inputs_) in->offer_delayed(sample_);
+    return true;
+  }
+
+ private:
+  std::vector<Input<T>*> inputs_;
+  Stamped<T> sample_;
+  CdrCodec<T, PubSub> codec_;
+};
+
 template <class T, class PubSub>
 TypeGlue make_glue() {
   TypeGlue g;
@@ -104,6 +169,10 @@ TypeGlue make_glue() {
   g.inbound = [](fdds::DataReader* r, const std::string& topic) {
     return std::unique_ptr<Inbound>(new PortInbound<T>(r, topic));
   };
+  g.lockstep_source = [](OutputBase& port) {
+    return std::unique_ptr<LockstepSource>(new PortLockstepSource<T, PubSub>(static_cast<Output<T>&>(port)));
+  };
+  g.lockstep_sink = [] { return std::unique_ptr<LockstepSink>(new PortLockstepSink<T, PubSub>()); };
   return g;
 }
 

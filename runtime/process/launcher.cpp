@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -55,9 +56,14 @@ std::string self_exe() {
 }
 
 std::vector<std::string> child_args(const LaunchOptions& o, const ProcessSpec& p, int domain) {
-  std::vector<std::string> a = {self_exe(), "run", o.deployment_file, "--process", p.name, "--realtime",
-                                "--domain", std::to_string(domain), "--out", (std::filesystem::path(o.out_dir) / p.name).string()};
-  if (o.duration_s) {
+  std::vector<std::string> a = {self_exe(), "run", o.deployment_file, "--process", p.name,
+                                o.sim_time ? "--sim-time" : "--realtime", "--domain", std::to_string(domain),
+                                "--out", (std::filesystem::path(o.out_dir) / p.name).string()};
+  if (o.duration_s && o.sim_time) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", *o.duration_s);  // simulated: each process ends there itself
+    a.insert(a.end(), {"--duration", buf});
+  } else if (o.duration_s) {
     // The launcher ends the run itself, stopping the processes in reverse order, so that no
     // process outlives the ones it serves by its own clock; this is only a backstop.
     char buf[64];
@@ -263,6 +269,10 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
   }
 
   bool stopping = false;
+  // On simulated time, when the first process failed: the others notice it themselves (the
+  // lockstep's liveliness, about 1 s) and end naming it; any still running after this are stopped.
+  std::optional<Clock::time_point> lockstep_broken_at;
+  constexpr double kLockstepGraceS = 1.5;
   while (true) {
     std::vector<pollfd> fds;
     for (auto& c : children)
@@ -281,7 +291,16 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
       c.exits.push_back({{"status", exit_text(status)}, {"failed", failed(status)}, {"stopped", false}});
       const RestartPolicy policy = c.spec->restart;
       const bool wants = policy == RestartPolicy::always || (policy == RestartPolicy::on_failure && failed(status));
-      if (!stopping && !stop_requested().load() && wants && c.restarts < c.spec->max_restarts) {
+      if (options.sim_time) {
+        // A restarted process could not rejoin a lockstep run: its simulated time began again at 0.
+        if (failed(status) && !lockstep_broken_at) {
+          lockstep_broken_at = Clock::now();
+          std::fprintf(stderr, "gondola launch: %s ended (%s); the lockstep run cannot go on without it: the others "
+                       "stop, and the run has no result\n", c.spec->name.c_str(), exit_text(status).c_str());
+        } else if (!options.quiet || failed(status)) {
+          std::fprintf(stderr, "gondola launch: %s ended (%s)\n", c.spec->name.c_str(), exit_text(status).c_str());
+        }
+      } else if (!stopping && !stop_requested().load() && wants && c.restarts < c.spec->max_restarts) {
         std::fprintf(stderr, "gondola launch: %s ended (%s); restart %d of %d\n", c.spec->name.c_str(),
                      exit_text(status).c_str(), c.restarts + 1, c.spec->max_restarts);
         close(c.stderr_fd);
@@ -297,8 +316,10 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
       }
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-    const bool done = options.duration_s && elapsed >= *options.duration_s;
-    if (!stopping && (stop_requested().load() || done)) {
+    const bool done = !options.sim_time && options.duration_s && elapsed >= *options.duration_s;
+    const bool broken = lockstep_broken_at &&
+                        std::chrono::duration<double>(Clock::now() - *lockstep_broken_at).count() > kLockstepGraceS;
+    if (!stopping && (stop_requested().load() || done || broken)) {
       stopping = true;
       stop_all(children, options.stop_timeout_s);
     }
@@ -330,6 +351,14 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
   }
   report["processes"] = processes;
   report["all_processes_ok"] = all_ok;
+  if (options.sim_time) {
+    report["executor"] = "simulated, in lockstep";
+    if (!all_ok) {
+      // No numbers from a run whose processes did not all reach the end together.
+      for (const std::string& k : options.summary_keys) report.erase(k);
+      report["result"] = "none: a process of the lockstep run failed";
+    }
+  }
   if (!reference.is_null()) report["timing_reference"] = reference;
   write_json(options.out_dir, "report.json", report);
   return report;

@@ -35,6 +35,10 @@ struct LaunchOptions {
   bool quiet = false;
   double stop_timeout_s = 5.0;       // SIGTERM, then SIGKILL after this
   double probe_s = 0;                // > 0: first measure the machine (timing_reference.hpp) this long
+  // Every process on simulated time, in lockstep over DDS (runtime/dds/lockstep.hpp): each runs to
+  // the end of the simulated duration by itself; no restarts; a process that fails stops the
+  // others and the merged report has no result.
+  bool sim_time = false;
 };
 
 // An option that cannot work (an output directory that cannot be made), before anything starts.

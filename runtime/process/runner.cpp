@@ -13,6 +13,7 @@
 #include "runtime/clock.hpp"
 #include "runtime/cpu_placement.hpp"
 #include "runtime/dds/bridge.hpp"
+#include "runtime/dds/lockstep.hpp"
 #include "runtime/deployment.hpp"
 #include "runtime/rt_executor.hpp"
 #include "runtime/fixed_text.hpp"
@@ -75,8 +76,9 @@ void collect_parameter_acks(Assembly& assembly, TimedParameters& tp, bool quiet)
     }
 }
 
+// `link`: in lockstep with other processes, each stretch as far as they allow (runtime/dds/lockstep.hpp).
 void run_simulated(Assembly& assembly, double duration_s, const RunOptions& options, nlohmann::json& events,
-                   TimedParameters& timed, const std::vector<TaskStall>& stalls) {
+                   TimedParameters& timed, const std::vector<TaskStall>& stalls, dds::LockstepLink* link) {
   SimulatedExecutor executor;
   for (const auto& t : assembly.tasks()) executor.add(*t);
   for (const auto& st : stalls)
@@ -90,9 +92,11 @@ void run_simulated(Assembly& assembly, double duration_s, const RunOptions& opti
     int64_t until = std::min(end_ns, t + chunk_ns);
     if (timed.next < timed.params.size())
       until = std::min(until, std::max(t + 1, static_cast<int64_t>(timed.params[timed.next].at_s * 1e9) + 1));
+    if (link) until = std::min(until, link->wait_for_grant(executor.next_release_ns(), stop_requested()));
     push_due_parameters(assembly, timed, t);
     executor.run_until(until);
-    t = until;
+    t = std::max(t, until);
+    if (link) link->publish(executor.next_release_ns());
     collect_parameter_acks(assembly, timed, options.quiet);
     drain_events(assembly.components(), events, options.quiet);
     if (!options.quiet && std::chrono::duration<double>(Clock::now() - last_progress).count() > 2.0) {
@@ -101,6 +105,12 @@ void run_simulated(Assembly& assembly, double duration_s, const RunOptions& opti
                    t * 1e-9 / seconds_since(t0));
     }
   }
+  if (link && !stop_requested().load()) link->publish(end_ns, true);
+}
+
+nlohmann::json lockstep_json(const dds::LockstepStats& s) {
+  return {{"frames_sent", s.frames_sent}, {"frames_received", s.frames_received}, {"samples_sent", s.samples_sent},
+          {"samples_received", s.samples_received}, {"bytes_sent", s.bytes_sent}, {"waited_s", s.waited_s}};
 }
 
 void run_realtime(Assembly& assembly, double duration_s, const RunOptions& options, nlohmann::json& events,
@@ -193,9 +203,13 @@ void run_realtime(Assembly& assembly, double duration_s, const RunOptions& optio
 
 nlohmann::json run_deployment(const RunOptions& options, const Registry& registry) {
   const DeploymentSpec spec = load_checked_deployment(options.deployment_file, registry);
+  if (options.lockstep && (options.realtime || options.process.empty()))
+    throw std::invalid_argument("lockstep runs one process of a deployment on simulated time: give --process, "
+                                "without --realtime");
   Assembly assembly(spec, registry, options.process,
                     options.realtime ? Threading::thread_per_task : Threading::single_thread);
-  if (!assembly.remote_endpoints().empty() && !options.quiet && !(options.realtime && options.dds))
+  if (!assembly.remote_endpoints().empty() && !options.quiet && !(options.realtime && options.dds) &&
+      !options.lockstep)
     std::fprintf(stderr, "gondola: warning: %zu connection(s) cross to other processes; they carry nothing in this run\n",
                  assembly.remote_endpoints().size());
   RunPlan plan;
@@ -209,20 +223,48 @@ nlohmann::json run_deployment(const RunOptions& options, const Registry& registr
   timed.params = plan.timed;
   std::stable_sort(timed.params.begin(), timed.params.end(),
                    [](const auto& a, const auto& b) { return a.at_s < b.at_s; });
+  std::unique_ptr<dds::LockstepLink> link;
+  if (options.lockstep) {
+    dds::LockstepOptions lo;
+    lo.domain = options.domain >= 0 ? options.domain : spec.domain;
+    lo.process = options.process;
+    lo.quiet = options.quiet;
+    link = std::make_unique<dds::LockstepLink>(assembly, lo);
+  }
   assembly.start();
 
   nlohmann::json report = plan.report.is_object() ? plan.report : nlohmann::json::object();
   report["deployment"] = spec.name;
   report["file"] = spec.file;
   if (!options.process.empty()) report["process"] = options.process;
-  report["executor"] = options.realtime ? "realtime" : "simulated";
+  report["executor"] = options.realtime ? "realtime" : options.lockstep ? "simulated, in lockstep" : "simulated";
   nlohmann::json events = nlohmann::json::array();
 
   const auto t0 = Clock::now();
   if (options.realtime) {
     run_realtime(assembly, duration_s, options, events, report);
+  } else if (link) {
+    // A lockstep run that did not reach its end has no result: the others' samples stopped coming.
+    std::string failure;
+    try {
+      if (link->join(stop_requested())) {
+        if (!options.quiet) std::fprintf(stderr, "gondola: lockstep: every process joined; running\n");
+        run_simulated(assembly, duration_s, options, events, timed, plan.stalls, link.get());
+      }
+    } catch (const dds::LockstepError& e) {
+      failure = e.what();
+    }
+    report["lockstep"] = lockstep_json(link->stats());
+    if (failure.empty() && stop_requested().load()) failure = "stopped before the end (a signal)";
+    if (!failure.empty()) {
+      report["lockstep"]["error"] = failure;
+      report["result"] = "none: the lockstep run did not reach its end";
+      report["events"] = events;
+      if (!options.out_dir.empty()) write_json(options.out_dir, "report.json", report);
+      throw dds::LockstepError(failure);
+    }
   } else {
-    run_simulated(assembly, duration_s, options, events, timed, plan.stalls);
+    run_simulated(assembly, duration_s, options, events, timed, plan.stalls, nullptr);
   }
   const double wall_s = seconds_since(t0);
 

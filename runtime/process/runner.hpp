@@ -18,9 +18,12 @@ struct RunOptions {
   std::string process;       // empty: all processes in this one
   std::optional<double> duration_s;  // default: an observer's (a scenario's), else 10 s
   bool realtime = false;     // false: simulated time, as fast as the CPU allows
+  // Simulated time in step with the deployment's other processes over DDS (needs `process`;
+  // runtime/dds/lockstep.hpp): what `gondola launch --sim-time` runs in each process.
+  bool lockstep = false;
   std::string out_dir;       // empty: no files
   bool quiet = false;
-  int domain = -1;           // DDS domain; -1: the deployment's
+  int domain = -1;           // DDS domain (real time, lockstep); -1: the deployment's
   std::string security_dir;  // DDS Security (gondola security init); empty: the deployment's, if any
   bool dds = true;           // real time only: run the DDS bridge (cross-process ports, telemetry, commands)
   std::vector<RunObserver*> observers;  // not owned; prepared in order before start, finished after

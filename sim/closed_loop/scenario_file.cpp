@@ -198,6 +198,19 @@ void check_scenario_for_real_time(const Scenario& sc) {
                           "latency (in the report: dds[].age_us)");
 }
 
+void check_scenario_for_lockstep(const Scenario& sc, const DeploymentSpec& spec) {
+  for (const auto& d : sc.delays)
+    for (const auto& c : spec.connections) {
+      if (c.to.str() != d.to.str()) continue;
+      const ProcessSpec *from = nullptr, *to = nullptr;
+      if (spec.find_component(c.from.component, &from) && spec.find_component(c.to.component, &to) && from != to)
+        throw DeploymentError(d.where, "<delay> of " + d.to.str() + ", which is fed from process " + from->name +
+                                           ": across processes on simulated time a link's latency is its "
+                                           "connection's latency_ticks; leave the <delay> out, or run the "
+                                           "deployment in one process (gondola run, without --process)");
+    }
+}
+
 std::string resolve_scenario(const std::string& name_or_path, const std::string& deployment_file) {
   namespace fs = std::filesystem;
   if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".xml")) return name_or_path;

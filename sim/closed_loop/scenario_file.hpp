@@ -69,6 +69,9 @@ void check_scenario(const Scenario& scenario, const DeploymentSpec& deployment, 
 // What a scenario cannot do on real time (timed parameters, stalls, delays: simulated time only),
 // refused with the alternative. Throws DeploymentError.
 void check_scenario_for_real_time(const Scenario& scenario);
+// Across processes on simulated time (gondola launch --sim-time) a link between processes has its
+// connection's latency_ticks: a <delay> of such a link is refused (one within a process is kept).
+void check_scenario_for_lockstep(const Scenario& scenario, const DeploymentSpec& spec);
 
 // "stop", "goto", "sine_scan", "science_scan" -> ObservingMode code; nullopt if unknown.
 std::optional<uint8_t> mode_code(const std::string& name);
