@@ -54,14 +54,14 @@ double seconds(int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 }  // namespace
 
-// Hears, on DDS's own threads, a writer of the lockstep topic whose liveliness lapsed or that went away.
+// Hears, on DDS's own threads, a writer of the lockstep topic going away: its process ended, or
+// the others stopped hearing its participant for the lease (killed, stopped, cut off).
 class LockstepLink::Listener : public fdds::DataReaderListener {
  public:
-  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) override {
-    if (s.not_alive_count_change > 0) lose(s.last_publication_handle);
-  }
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
-    if (s.current_count_change < 0) lose(s.last_publication_handle);
+    if (s.current_count_change >= 0) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    lost_.push_back(handle_key(s.last_publication_handle));
   }
   std::vector<std::string> lost() {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -69,10 +69,6 @@ class LockstepLink::Listener : public fdds::DataReaderListener {
   }
 
  private:
-  void lose(const fdds::InstanceHandle_t& h) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    lost_.push_back(handle_key(h));
-  }
   std::mutex mutex_;
   std::vector<std::string> lost_;
 };
@@ -99,7 +95,7 @@ class LockstepLink::WriterListener : public fdds::DataWriterListener {
 LockstepLink::LockstepLink(Assembly& assembly, LockstepOptions options)
     : options_(std::move(options)),
       plan_(lockstep_plan(assembly.spec(), options_.process)),
-      participant_(options_.domain, options_.process, assembly.spec().qos_file),
+      participant_(options_.domain, options_.process, assembly.spec().qos_file, nullptr, false, options_.lease_s),
       listener_(std::make_unique<Listener>()),
       writer_listener_(std::make_unique<WriterListener>()),
       out_(std::make_unique<msg::LockstepFrame>()),
@@ -131,8 +127,8 @@ LockstepLink::LockstepLink(Assembly& assembly, LockstepOptions options)
     }
   }
   for (const auto& p : plan_.peers) peers_[p];
-  writer_ = participant_.ordered_writer(kLockstepTopic, *frame_glue, options_.lease_s, writer_listener_.get());
-  reader_ = participant_.ordered_reader(kLockstepTopic, *frame_glue, options_.lease_s, listener_.get());
+  writer_ = participant_.ordered_writer(kLockstepTopic, *frame_glue, writer_listener_.get());
+  reader_ = participant_.ordered_reader(kLockstepTopic, *frame_glue, listener_.get());
 }
 
 LockstepLink::~LockstepLink() {
@@ -194,6 +190,9 @@ void LockstepLink::take_frames() {
       throw LockstepError("lockstep: a frame from process '" + from + "', which is not in this deployment: another "
                           "run on DDS domain " + std::to_string(participant_.domain()) + "? (give each its own --domain)");
     writer_of_[handle_key(info.publication_handle)] = from;
+    if (in_->failed())
+      throw LockstepError("lockstep: process '" + from + "' stopped short of the end (" +
+                          std::string(text_of(in_->reason())) + "); the run cannot go on and has no result");
     const auto& links = in_->links();
     const auto& sizes = in_->sizes();
     const auto& payload = in_->payload();
@@ -226,8 +225,8 @@ void LockstepLink::check_lost() {
     char at[64];
     std::snprintf(at, sizeof at, "%.3f", seconds(peer.done_until_ns));
     throw LockstepError("lockstep: process '" + w->second + "' was lost after it had run to simulated t = " + at +
-                        " s (DDS stopped hearing it: killed, stopped or cut off); the run cannot go on and has "
-                        "no result");
+                        " s (DDS stopped hearing it: killed, stopped or cut off, or it ended); the run cannot go "
+                        "on and has no result");
   }
 }
 
@@ -294,6 +293,21 @@ void LockstepLink::publish(int64_t done_until_ns, bool finished) {
   send_frame(done_until_ns, finished);
 }
 
+void LockstepLink::farewell(const std::string& reason) noexcept {
+  try {
+    out_->links().clear();
+    out_->sizes().clear();
+    out_->payload().clear();
+    out_->failed(true);
+    copy_text(out_->reason(), reason);
+    send_frame(last_done_until_ns_, false);
+    // Reliable: give the others' acknowledgements a moment before the participant goes.
+    writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500'000'000));
+  } catch (const std::exception&) {
+    // The others notice this process gone by the participant's lease instead.
+  }
+}
+
 void LockstepLink::send_frame(int64_t done_until_ns, bool finished) {
   out_->header().seq(++frame_seq_);
   copy_text(out_->process_name(), options_.process);
@@ -309,6 +323,7 @@ void LockstepLink::send_frame(int64_t done_until_ns, bool finished) {
                           std::to_string(rc()) + "; frame " + std::to_string(frame_seq_) + " of " +
                           std::to_string(out_->links().size()) + " samples, " +
                           std::to_string(out_->payload().size()) + " bytes)");
+    if (out_->failed()) throw LockstepError("lockstep: the others do not take this process's last frame");
     take_frames();
     check_lost();
   }

@@ -9,8 +9,9 @@
 // frame on gondola/lockstep: how far it ran, with the samples it wrote for the others. Frames of
 // one process arrive in order (reliable, KEEP_ALL), and the samples go into the receiving inputs'
 // delay lines in that order: the run is the single-process run of the same graph, bit for bit
-// (runtime/port.hpp, Input::delay). A process that dies or stops (its writer's DDS liveliness
-// lapses, within `lease_s`) stops every other with an error naming it.
+// (runtime/port.hpp, Input::delay). A process that dies or stops (its participant's DDS lease
+// lapses, `lease_s`), or stops short of the end with a farewell frame, stops every other with an
+// error naming it.
 // Non-real-time code: called by the runner between stretches of steps, never inside one.
 #include <atomic>
 #include <cstdint>
@@ -40,7 +41,7 @@ struct LockstepOptions {
   std::string process;
   std::string qos_file;
   double join_timeout_s = 60;  // every process of the deployment joins within this
-  double lease_s = 1.0;        // a process DDS has not heard of for this long is lost
+  double lease_s = 1.0;        // a process whose participant DDS has not heard of for this long is lost
   bool quiet = false;
 };
 
@@ -76,6 +77,9 @@ class LockstepLink {
   // Sends what the outputs wrote since the previous call and that every release before
   // done_until_ns has run; `finished`: this process ran to the end.
   void publish(int64_t done_until_ns, bool finished = false);
+  // This process stops short of the end for `reason`: the others stop with it, naming it (best
+  // effort: if the frame cannot go, they notice the process gone within the lease).
+  void farewell(const std::string& reason) noexcept;
   LockstepStats stats() const { return stats_; }
 
  private:

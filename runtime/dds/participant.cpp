@@ -38,7 +38,7 @@ void load_qos_profiles(const std::string& path) {
 }
 
 Participant::Participant(const Domain& domain, const std::string& name, const std::string& qos_file,
-                         fdds::DomainParticipantListener* listener, bool joins_late)
+                         fdds::DomainParticipantListener* listener, bool joins_late, double lease_s)
     : domain_(domain.id), security_(domain.security) {
   load_qos_profiles(qos_file);
   profiles_ = !qos_file.empty();
@@ -54,6 +54,11 @@ Participant::Participant(const Domain& domain, const std::string& name, const st
     qos.transport().user_transports = {udp};
   }
   qos.name(name);
+  if (lease_s > 0) {
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    discovery.leaseDuration = eprosima::fastrtps::Duration_t(lease_s);
+    discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(lease_s / 4);
+  }
   add_security_properties(qos, domain.security);
   if (joins_late && domain.security.on()) {
     // Fast DDS 2.9.1 matches the security handshake endpoints of a newly discovered participant
@@ -178,45 +183,36 @@ fdds::DataReader* Participant::reader_on(fdds::Topic* t, bool reliable, int hist
 
 namespace {
 
-eprosima::fastrtps::Duration_t duration_of(double s) {
-  const auto whole = static_cast<int32_t>(s);
-  return eprosima::fastrtps::Duration_t(whole, static_cast<uint32_t>((s - whole) * 1e9));
-}
-
 template <class Qos>
-void every_sample_in_order(Qos& qos, double lease_s) {
+void every_sample_in_order(Qos& qos) {
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
   qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
   qos.data_sharing().off();
-  qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
-  qos.liveliness().lease_duration = duration_of(lease_s);
 }
 
 }  // namespace
 
-fdds::DataWriter* Participant::ordered_writer(const std::string& topic_name, const TypeGlue& glue, double lease_s,
+fdds::DataWriter* Participant::ordered_writer(const std::string& topic_name, const TypeGlue& glue,
                                               fdds::DataWriterListener* listener) {
   fdds::Topic* t = topic(topic_name, glue.type_name, glue.type_support);
   fdds::DataWriterQos qos = publisher_->get_default_datawriter_qos();
-  every_sample_in_order(qos, lease_s);
-  qos.liveliness().announcement_period = duration_of(lease_s / 4);
-  qos.reliable_writer_qos().times.heartbeatPeriod = duration_of(0.02);
-  qos.reliability().max_blocking_time = duration_of(0.1);
+  every_sample_in_order(qos);
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 20'000'000);
+  qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 100'000'000);
   fdds::DataWriter* w = publisher_->create_datawriter(
       t, qos, listener, listener ? fdds::StatusMask::publication_matched() : fdds::StatusMask::none());
   if (!w) throw std::runtime_error(refused("writer", topic_name));
   return w;
 }
 
-fdds::DataReader* Participant::ordered_reader(const std::string& topic_name, const TypeGlue& glue, double lease_s,
+fdds::DataReader* Participant::ordered_reader(const std::string& topic_name, const TypeGlue& glue,
                                               fdds::DataReaderListener* listener) {
   fdds::Topic* t = topic(topic_name, glue.type_name, glue.type_support);
   fdds::DataReaderQos qos = subscriber_->get_default_datareader_qos();
-  every_sample_in_order(qos, lease_s);
-  fdds::StatusMask mask = fdds::StatusMask::none();
-  if (listener) mask = fdds::StatusMask::liveliness_changed() << fdds::StatusMask::subscription_matched();
-  fdds::DataReader* r = subscriber_->create_datareader(t, qos, listener, mask);
+  every_sample_in_order(qos);
+  fdds::DataReader* r = subscriber_->create_datareader(
+      t, qos, listener, listener ? fdds::StatusMask::subscription_matched() : fdds::StatusMask::none());
   if (!r) throw std::runtime_error(refused("reader", topic_name));
   return r;
 }

@@ -32,8 +32,10 @@ class Participant {
   // With domain.security on, it authenticates as that identity (runtime/dds/security.hpp).
   // `joins_late`: a ground tool's participant, which meets every process at once when it starts;
   // with security it then hears discovery on one socket only (why: participant.cpp).
+  // `lease_s` > 0: the others drop this participant (and match no more of its endpoints) that long
+  // after they last heard of it, instead of the profile's lease.
   Participant(const Domain& domain, const std::string& name, const std::string& qos_file,
-              fdds::DomainParticipantListener* listener = nullptr, bool joins_late = false);
+              fdds::DomainParticipantListener* listener = nullptr, bool joins_late = false, double lease_s = 0);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -51,12 +53,10 @@ class Participant {
   fdds::DataWriter* writer(const std::string& topic, fdds::TypeSupport type, bool reliable);
   fdds::DataReader* reader(const std::string& topic, fdds::TypeSupport type, bool reliable, int history_depth = 0);
   // Every sample, in order, however far behind a reader falls (KEEP_ALL: the writer waits rather
-  // than drop; VOLATILE), with each writer's liveliness leased for `lease_s` so a dead one is
-  // noticed in that time: the lockstep link's endpoints (runtime/dds/lockstep.hpp).
-  fdds::DataWriter* ordered_writer(const std::string& topic, const TypeGlue& glue, double lease_s,
-                                   fdds::DataWriterListener* listener);
-  fdds::DataReader* ordered_reader(const std::string& topic, const TypeGlue& glue, double lease_s,
-                                   fdds::DataReaderListener* listener);
+  // than drop; VOLATILE); the listener hears matches: the lockstep link's endpoints
+  // (runtime/dds/lockstep.hpp).
+  fdds::DataWriter* ordered_writer(const std::string& topic, const TypeGlue& glue, fdds::DataWriterListener* listener);
+  fdds::DataReader* ordered_reader(const std::string& topic, const TypeGlue& glue, fdds::DataReaderListener* listener);
   fdds::DomainParticipant* raw() const { return participant_; }
   int domain() const { return domain_; }
   bool secure() const { return security_.on(); }

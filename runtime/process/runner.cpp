@@ -257,6 +257,7 @@ nlohmann::json run_deployment(const RunOptions& options, const Registry& registr
     report["lockstep"] = lockstep_json(link->stats());
     if (failure.empty() && stop_requested().load()) failure = "stopped before the end (a signal)";
     if (!failure.empty()) {
+      link->farewell(failure);
       report["lockstep"]["error"] = failure;
       report["result"] = "none: the lockstep run did not reach its end";
       report["events"] = events;

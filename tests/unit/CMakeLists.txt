@@ -15,6 +15,7 @@ endfunction()
 
 gondola_unit_test(runtime_rate_test SOURCES rate_test.cpp LIBS gondola_runtime)
 gondola_unit_test(topic_names_test SOURCES topic_names_test.cpp LIBS gondola_runtime)
+gondola_unit_test(lockstep_plan_test SOURCES lockstep_plan_test.cpp LIBS gondola_runtime)
 gondola_unit_test(runtime_harness_test SOURCES harness_test.cpp LIBS gondola_signal)
 gondola_unit_test(report_plot_test SOURCES plot_test.cpp LIBS gondola_report PkgConfig::CAIRO)
 gondola_unit_test(report_csv_test SOURCES csv_test.cpp LIBS gondola_report)

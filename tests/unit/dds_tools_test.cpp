@@ -77,6 +77,18 @@ void fill_value(ftypes::DynamicData& data, ftypes::MemberId id, const ftypes::Dy
       data.return_loaned_value(inner);
       break;
     }
+    case ftypes::TK_SEQUENCE: {  // two items
+      ftypes::DynamicData* inner = data.loan_value(id);
+      ASSERT_NE(inner, nullptr);
+      const ftypes::DynamicType_ptr element = type->get_descriptor()->get_element_type();
+      for (int i = 0; i < 2; ++i) {
+        ftypes::MemberId item = 0;
+        ASSERT_EQ(inner->insert_sequence_data(item), ReturnCode_t::RETCODE_OK);
+        fill_value(*inner, item, element, counter);
+      }
+      data.return_loaned_value(inner);
+      break;
+    }
     default: FAIL() << "member kind " << int(type->get_kind()) << " not covered by this test";
   }
 }

@@ -164,6 +164,50 @@ TEST(SampledInput, ADelayedLinkHandsEachSampleOverLateInOrderAndBunched) {
   EXPECT_GT(bunched, 10);
 }
 
+// As a link between processes carries each sample its writer wrote, a delayed link hands over the
+// newest sample due, even one written between two steps of a slower reader: what a lockstep of
+// processes (runtime/dds/lockstep.hpp) reproduces from the samples it receives.
+TEST(SampledInput, ADelayedLinkCarriesEverySampleWrittenNotOnlyThoseTheReaderSaw) {
+  Source source("source");
+  Sink sink("sink");
+  source.out.connect(sink.level, Link::same_thread);
+  ASSERT_TRUE(sink.level.delay(1'000'000, 0, 1));
+  for (int64_t ms = 0; ms <= 5; ++ms) source.step(at_ms(ms));  // written at 0..5 ms
+  sink.step(at_ms(5));  // its first step: 4 ms was due at 5, 5 ms is not yet
+  ASSERT_TRUE(sink.level.updated());
+  EXPECT_EQ(sink.level->header().stamp_ns(), 4'000'000);
+  EXPECT_EQ(sink.level.age_ns(), 0);
+}
+
+TEST(SampledInput, ASecondDelayReplacesTheFirst) {
+  Source source("source");
+  Sink sink("sink");
+  source.out.connect(sink.level, Link::same_thread);
+  ASSERT_TRUE(sink.level.delay(1'000'000, 0, 1));
+  ASSERT_TRUE(sink.level.delay(5'000'000, 0, 1));  // a scenario's <delay> over latency_ticks
+  source.step(at_ms(0));
+  sink.step(at_ms(4));
+  EXPECT_FALSE(sink.level.has_value());
+  sink.step(at_ms(5));
+  EXPECT_TRUE(sink.level.updated());
+}
+
+TEST(SampledInput, AnInputFedFromAnotherProcessOnSimulatedTimeTakesOfferedSamplesLate) {
+  Sink sink("sink");
+  sink.level.mark_connected("DDS topic source.out");
+  ASSERT_TRUE(sink.level.delay(2'000'000, 0, 0));
+  Stamped<msg::Scalar> sample;
+  sample.msg = scalar(7.0);
+  sample.msg.header().seq(1);
+  sample.msg.header().stamp_ns(1'000'000);
+  sink.level.offer_delayed(sample);
+  sink.step(at_ms(2));
+  EXPECT_FALSE(sink.level.has_value());
+  sink.step(at_ms(3));
+  ASSERT_TRUE(sink.level.updated());
+  EXPECT_DOUBLE_EQ(sink.level->value(), 7.0);
+}
+
 TEST(SampledInput, OnlyALinkBetweenTasksCanBeDelayed) {
   Source source("source");
   Sink same_task("same_task"), cross("cross");
@@ -171,6 +215,8 @@ TEST(SampledInput, OnlyALinkBetweenTasksCanBeDelayed) {
   source.out.connect(cross.level, Link::cross_thread);
   EXPECT_FALSE(same_task.level.delay(1'000'000, 0, 1));
   EXPECT_FALSE(cross.level.delay(1'000'000, 0, 1));  // real time: the link's own latency
+  Sink unconnected("unconnected");
+  EXPECT_FALSE(unconnected.level.delay(1'000'000, 0, 1));
 }
 
 TEST(SampledInput, AcceptsExactlyOneWriter) {

@@ -37,6 +37,26 @@ TEST(Rate, LastReleaseAtOrBeforeInvertsReleaseTimes) {
   }
 }
 
+// A link latency of n writer periods (latency_ticks) must never be longer than the time to the
+// writer's n-th next release, which rounding to the ns makes one ns shorter or longer.
+TEST(Rate, TheShortestSpanOfNPeriodsIsNeverLongerThanAnyActualOne) {
+  for (const char* hz : {"120", "13000", "119.1", "7"}) {
+    const Rate r = Rate::parse(hz);
+    for (uint64_t n : {1u, 2u, 108u}) {
+      const int64_t span = r.shortest_span_ns(n);
+      bool reached = false;
+      for (uint64_t k = 0; k < 5000; ++k) {
+        const int64_t actual = r.release_ns(k + n) - r.release_ns(k);
+        EXPECT_LE(span, actual) << hz << " Hz, n " << n << ", k " << k;
+        reached = reached || actual == span;
+      }
+      EXPECT_TRUE(reached) << hz << " Hz, n " << n;  // and it is the shortest, not just short
+    }
+  }
+  EXPECT_EQ(Rate::parse("120").shortest_span_ns(1), 8'333'333);
+  EXPECT_EQ(Rate::parse("13000").shortest_span_ns(1), 76'923);
+}
+
 TEST(Rate, RejectsWhatIsNotAPositiveNumber) {
   for (const char* bad : {"", "0", "0.0", "-5", "12a", "1.2.3", "abc", "."}) {
     EXPECT_THROW(Rate::parse(bad), std::invalid_argument) << bad;

@@ -1,4 +1,4 @@
-<!-- expect: broken/unknown_attribute.xml:14: <connect>: unknown attribute 'stale'; did you mean 'stale_ms'? allowed here: from, to, stale_ms -->
+<!-- expect: broken/unknown_attribute.xml:14: <connect>: unknown attribute 'stale'; did you mean 'stale_ms'? allowed here: from, to, stale_ms, latency_ticks -->
 <deployment name="broken">
   <process name="sim">
     <task name="fast" rate_hz="13000" priority="80">
