@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <set>
 #include <thread>
 
-#include <set>
-
+#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -14,7 +14,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <gondola/msg/system.h>
 
-#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include "runtime/fixed_text.hpp"
 
 namespace gondola::dds {
@@ -162,7 +161,7 @@ bool LockstepLink::join(const std::atomic<bool>& stop) {
       throw LockstepError("lockstep: after " + std::to_string(static_cast<int>(options_.join_timeout_s)) +
                           " s only " + std::to_string(remote_readers()) + " of the " +
                           std::to_string(peers_.size()) + " other processes (" + missing() +
-                          ") have joined on DDS domain " + std::to_string(participant_.domain()) +
+                          ") listen on DDS domain " + std::to_string(participant_.domain()) +
                           "; start every process of the deployment with --sim-time on that domain");
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
@@ -291,6 +290,10 @@ void LockstepLink::publish(int64_t done_until_ns, bool finished) {
   }
   if (out_->links().empty() && done_until_ns == last_done_until_ns_ && !finished) return;
   send_frame(done_until_ns, finished);
+  // The last frame must reach the others before this participant goes: without it they would
+  // take the end of this process for its loss.
+  if (finished && writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0)) != ReturnCode_t::RETCODE_OK)
+    throw LockstepError("lockstep: the others did not acknowledge this process's last frame within 10 s");
 }
 
 void LockstepLink::farewell(const std::string& reason) noexcept {
