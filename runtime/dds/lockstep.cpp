@@ -127,6 +127,7 @@ LockstepLink::LockstepLink(Assembly& assembly, LockstepOptions options)
   }
   for (const auto& p : plan_.peers) peers_[p];
   writer_ = participant_.ordered_writer(kLockstepTopic, *frame_glue, writer_listener_.get());
+  own_writer_ = handle_key(writer_->get_instance_handle());
   reader_ = participant_.ordered_reader(kLockstepTopic, *frame_glue, listener_.get());
 }
 
@@ -183,12 +184,18 @@ void LockstepLink::take_frames() {
   while (reader_->take_next_sample(in_.get(), &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     const std::string from(text_of(in_->process_name()));
-    if (from == options_.process) continue;  // its own, through its own participant
+    const std::string writer = handle_key(info.publication_handle);
+    if (writer == own_writer_) continue;  // its own, through its own participant
     auto peer = peers_.find(from);
-    if (peer == peers_.end())
-      throw LockstepError("lockstep: a frame from process '" + from + "', which is not in this deployment: another "
-                          "run on DDS domain " + std::to_string(participant_.domain()) + "? (give each its own --domain)");
-    writer_of_[handle_key(info.publication_handle)] = from;
+    const auto [bound, fresh] = process_writer_.emplace(from, writer);
+    const bool unknown = peer == peers_.end() && from != options_.process;
+    if (unknown || from == options_.process || (!fresh && bound->second != writer))
+      throw LockstepError("lockstep: a frame from " +
+                          (unknown ? "process '" + from + "', which is not in this deployment"
+                                   : "a second process named '" + from + "'") +
+                          ": another run on DDS domain " + std::to_string(participant_.domain()) +
+                          "? Give each run its own --domain");
+    writer_of_[writer] = from;
     if (in_->failed())
       throw LockstepError("lockstep: process '" + from + "' stopped short of the end (" +
                           std::string(text_of(in_->reason())) + "); the run cannot go on and has no result");

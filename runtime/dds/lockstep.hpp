@@ -114,6 +114,8 @@ class LockstepLink {
   std::vector<std::unique_ptr<LockstepSink>> sinks_;  // by link index (null: not read here)
   std::map<std::string, Peer> peers_;
   std::map<std::string, std::string> writer_of_;      // DDS writer handle (bytes) -> process
+  std::map<std::string, std::string> process_writer_;  // and back: one writer per process name
+  std::string own_writer_;
   std::unique_ptr<msg::LockstepFrame> out_, in_;
   std::vector<uint8_t> scratch_;
   uint64_t frame_seq_ = 0;

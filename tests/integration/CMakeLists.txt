@@ -49,6 +49,6 @@ target_compile_definitions(security_test PRIVATE CYCLONE_PEER="$<TARGET_FILE:cyc
                            ROGUE_COMMANDER="$<TARGET_FILE:rogue_commander>")
 add_dependencies(security_test cyclone_peer rogue_commander)
 
-# Simulated time across processes (gondola launch --sim-time) on DDS domains 214 and 215: bit for bit
+# Simulated time across processes (gondola launch --sim-time) on DDS domains 214-216: bit for bit
 # the single-process run, twice; a process killed mid-run stops the others, naming it.
 gondola_integration_test(lockstep_test TIMEOUT 300 LIBS nlohmann_json::nlohmann_json PROPERTIES RUN_SERIAL TRUE)

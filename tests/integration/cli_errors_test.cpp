@@ -137,6 +137,27 @@ TEST(CliErrors, ABusyHostOrALateLinkOfAScenarioIsSimulatedTimeOnly) {
                      "`gondola bench steal`");
 }
 
+TEST(CliErrors, LockstepOnSimulatedTimeRefusesWhatItCannotCarry) {
+  expect_usage_error("run deploy/sim-distributed.xml --sim-time --duration 0.1",
+                     "--sim-time runs one process of a deployment in lockstep with the others: give --process NAME");
+  expect_usage_error("run deploy/sim-distributed.xml --process acs --sim-time --realtime --duration 0.1",
+                     "leave out --realtime");
+  expect_usage_error("run deploy/sim-distributed.xml --process acs --sim-time --no-dds --duration 0.1",
+                     "--no-dds applies to real time only (a lockstep run on simulated time has no bridge)");
+  expect_usage_error("launch deploy/sim-distributed.xml --sim-time --probe 1 --out /tmp/cli-errors-launch",
+                     "--probe measures real time; leave it out with --sim-time");
+  expect_usage_error("launch deploy/sim-distributed.xml --sim-time --security /tmp/x --out /tmp/cli-errors-launch",
+                     "--security is not carried on the lockstep's topic yet");
+  // A scenario's late link between two processes: there the connection's latency_ticks is the latency.
+  const Result busy = gondola("launch deploy/sim-distributed.xml --sim-time --scenario sine-scan-busy-host "
+                              "--out /tmp/cli-errors-launch");
+  EXPECT_EQ(busy.status, 2) << busy.out;
+  EXPECT_THAT(busy.out, HasSubstr("sine-scan-busy-host.xml:17: <delay>: <delay> of az.rate_request, which is fed from "
+                                  "process pcm: across processes on simulated time a link's latency is its "
+                                  "connection's latency_ticks"));
+  EXPECT_THAT(busy.out, Not(HasSubstr("(pid ")));  // refused before any process started
+}
+
 TEST(CliErrors, RunHelpListsTheScenarios) {
   const Result r = gondola("run --help");
   EXPECT_EQ(r.status, 0) << r.out;

@@ -1,7 +1,8 @@
 // Simulated time across processes (gondola launch --sim-time, docs/lockstep.md): three processes
 // in lockstep over DDS give the numbers of the single-process run of the same graph bit for bit,
-// two such runs give the same, and a process killed mid-run stops the others with its name and
-// leaves no result. DDS domains 214 (comparisons) and 215 (the killed process).
+// two such runs give the same, a process killed mid-run stops the others with its name and
+// leaves no result, and two runs on one domain refuse each other. DDS domains 214 (comparisons),
+// 215 (the killed process) and 216 (two runs).
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -108,6 +109,19 @@ TEST(Lockstep, ElevationStepsAcrossProcessesAreTheSingleProcessOnes) {
   const Result one = single_process("el-steps", "60");
   ASSERT_TRUE(one.el.is_object());
   expect_identical(one, lockstep("el-steps", "60", "el-steps"), "el-steps");
+}
+
+TEST(Lockstep, TwoRunsOnOneDomainRefuseEachOtherRatherThanMix) {
+  const fs::path a = scratch("same-domain-a"), b = scratch("same-domain-b");
+  const std::string launch = kGondola + " launch " + kDistributed +
+                             " --sim-time --scenario sine-scan-short --duration 60 --domain 216 --out ";
+  gondola::testing::BackgroundCommand first(launch + a.string() + " > " + a.string() + ".log 2>&1");
+  const auto second = run_command(launch + b.string());
+  EXPECT_NE(first.wait(), 0);
+  EXPECT_EQ(second.status, 1) << second.out;
+  EXPECT_NE(second.out.find("a second process named"), std::string::npos) << second.out;
+  EXPECT_NE(read_file(a.string() + ".log").find("a second process named"), std::string::npos);
+  EXPECT_FALSE(read_json(b / "report.json").contains("az"));
 }
 
 // One process of the run, started by hand as on a host of its own, stderr to a file.
