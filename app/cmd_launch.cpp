@@ -35,9 +35,16 @@ void print_launch_summary(const nlohmann::json& r, const std::string& out_dir) {
       const nlohmann::json tasks = p["report"].value("tasks", nlohmann::json::object());
       for (const auto& [task, t] : tasks.items()) slips += t.value("slips", 0ULL);
     }
+    const char* status = last.is_object() ? last["status"].get_ref<const std::string&>().c_str() : "(never ended)";
+    if (p["report"].is_object() && p["report"].contains("lockstep")) {  // simulated time: no bridge, no slips
+      const auto& l = p["report"]["lockstep"];
+      std::fprintf(stderr, "  %-8s %-22s lockstep frames sent %llu, received %llu; waited for the others %.1f s\n",
+                   name.c_str(), status, l["frames_sent"].get<unsigned long long>(),
+                   l["frames_received"].get<unsigned long long>(), l["waited_s"].get<double>());
+      continue;
+    }
     std::fprintf(stderr, "  %-8s %-22s restarts %d  received %llu  lost %llu (reliable %llu)  slips %llu\n",
-                 name.c_str(), last.is_object() ? last["status"].get<std::string>().c_str() : "(never ended)",
-                 p["restarts"].get<int>(), static_cast<unsigned long long>(received),
+                 name.c_str(), status, p["restarts"].get<int>(), static_cast<unsigned long long>(received),
                  static_cast<unsigned long long>(lost), static_cast<unsigned long long>(lost_reliable),
                  static_cast<unsigned long long>(slips));
   }
@@ -48,6 +55,7 @@ void print_launch_summary(const nlohmann::json& r, const std::string& out_dir) {
   if (r.contains("timing_reference")) std::fprintf(stderr, "%s", compare_with_reference(r["timing_reference"], r).c_str());
   if (r.contains("figures"))
     for (const auto& f : r["figures"]) std::fprintf(stderr, "  figure: %s\n", f.get<std::string>().c_str());
+  if (r.contains("result")) std::fprintf(stderr, "  result: %s\n", r["result"].get<std::string>().c_str());
   std::fprintf(stderr, "report: %s/report.json (%s)\n", out_dir.c_str(),
                r["all_processes_ok"].get<bool>() ? "all processes ended cleanly" : "a process failed");
 }

@@ -52,7 +52,7 @@ std::string scenarios_help() {
 
 int cmd_run(const std::vector<std::string>& argv) {
   cli::Args args(argv, {"--realtime", "--sim-time", "--quiet", "--no-dds"},
-                 {"--duration", "--out", "--process", "--domain", "--scenario", "--security"});
+                 {"--duration", "--out", "--process", "--domain", "--scenario", "--security", "--restarted"});
   if (args.positional().size() != 1 || args.positional()[0].empty())
     throw cli::UsageError("expected one deployment file, e.g. deploy/sim.xml");
   RunOptions o;
@@ -77,6 +77,7 @@ int cmd_run(const std::vector<std::string>& argv) {
   o.domain = static_cast<int>(args.integer_in("--domain", -1, 0, 232));
   o.dds = !args.flag("--no-dds");
   o.security_dir = args.get_or("--security", "");
+  o.restart = static_cast<int>(args.integer_in("--restarted", 0, 0, 1000));
   std::string created_dir;
   if (args.get("--out")) {
     o.out_dir = *args.get("--out");

@@ -17,6 +17,8 @@ const std::vector<Command>& commands() {
        "  --domain N     DDS domain (real time, --sim-time; default: the deployment's)\n"
        "  --security DIR DDS Security directory (real time; default: the deployment's security=, else off)\n"
        "  --no-dds       real time without the DDS bridge (no cross-process ports, telemetry or commands)\n"
+       "  --restarted N  set by gondola launch on its N-th restart of the process: every component starts\n"
+       "                 in safe until resumed (gondola resume NAME)\n"
        "  --quiet        no progress or event lines on stderr",
        cmd_run},
       {"launch", "start every process of a deployment as its own OS process, supervised",
@@ -24,7 +26,8 @@ const std::vector<Command>& commands() {
        "                     [--sim-time] [--stop-timeout S] [--probe S] [--quiet]\n"
        "  runs `gondola run DEPLOY.xml --process P --realtime` for each <process> (or each of --host NAME),\n"
        "  forwards their stderr as [P] lines, stops them in reverse order on SIGINT/SIGTERM (SIGKILL after\n"
-       "  --stop-timeout), restarts them as their restart= policy says, and writes DIR/report.json\n"
+       "  --stop-timeout), restarts them as their restart= policy says (after 0.5 s, doubling up to 8 s;\n"
+       "  a restarted process comes back with every component in safe), and writes DIR/report.json\n"
        "  (default DIR: launch-out) with each process's report and exit status.\n"
        "  --sim-time   every process on simulated time, advancing in lockstep over DDS: the numbers of\n"
        "               `gondola run` of the same graph, bit for bit, as fast as the slowest allows; a\n"

@@ -295,7 +295,8 @@ void LockstepLink::publish(int64_t done_until_ns, bool finished) {
     if (s.glue->dropped() > 0)
       throw std::logic_error("lockstep: the tap of " + s.plan->output.str() + " overflowed in one stretch");
   }
-  if (out_->links().empty() && done_until_ns == last_done_until_ns_ && !finished) return;
+  // Nobody waits on a process whose outputs no other reads (a monitor): it tells its end alone.
+  if (!finished && (sources_.empty() || (out_->links().empty() && done_until_ns == last_done_until_ns_))) return;
   send_frame(done_until_ns, finished);
   // The last frame must reach the others before this participant goes: without it they would
   // take the end of this process for its loss.

@@ -44,8 +44,13 @@ struct Child {
   int restarts = 0;
   bool running = false;
   int last_status = 0;  // from waitpid
+  std::optional<std::chrono::steady_clock::time_point> restart_at;  // a restart waiting out its back-off
   std::vector<nlohmann::json> exits;
 };
+
+// The pause before restart n (1, 2, ...): 0.5 s, doubling, at most 8 s, so that a process that
+// fails at once does not spin, while the launcher goes on watching the others.
+double backoff_s(int n) { return std::min(8.0, 0.5 * static_cast<double>(1 << std::min(n - 1, 4))); }
 
 bool failed(int status) { return !WIFEXITED(status) || WEXITSTATUS(status) != 0; }
 
@@ -55,7 +60,7 @@ std::string self_exe() {
   return ec ? std::string("gondola") : p.string();
 }
 
-std::vector<std::string> child_args(const LaunchOptions& o, const ProcessSpec& p, int domain) {
+std::vector<std::string> child_args(const LaunchOptions& o, const ProcessSpec& p, int domain, int restart) {
   std::vector<std::string> a = {self_exe(), "run", o.deployment_file, "--process", p.name,
                                 o.sim_time ? "--sim-time" : "--realtime", "--domain", std::to_string(domain),
                                 "--out", (std::filesystem::path(o.out_dir) / p.name).string()};
@@ -71,6 +76,7 @@ std::vector<std::string> child_args(const LaunchOptions& o, const ProcessSpec& p
     a.insert(a.end(), {"--duration", buf});
   }
   if (!o.security_dir.empty()) a.insert(a.end(), {"--security", o.security_dir});
+  if (restart > 0) a.insert(a.end(), {"--restarted", std::to_string(restart)});
   a.insert(a.end(), o.run_arguments.begin(), o.run_arguments.end());
   if (o.quiet) a.push_back("--quiet");
   return a;
@@ -79,7 +85,7 @@ std::vector<std::string> child_args(const LaunchOptions& o, const ProcessSpec& p
 void start_child(Child& c, const LaunchOptions& o, int domain) {
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  const std::vector<std::string> args = child_args(o, *c.spec, domain);
+  const std::vector<std::string> args = child_args(o, *c.spec, domain, c.restarts);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
@@ -275,9 +281,12 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
   constexpr double kLockstepGraceS = 1.5;
   while (true) {
     std::vector<pollfd> fds;
-    for (auto& c : children)
+    bool restarts_pending = false;
+    for (auto& c : children) {
       if (c.running) fds.push_back({c.stderr_fd, POLLIN, 0});
-    if (fds.empty()) break;
+      restarts_pending = restarts_pending || c.restart_at;
+    }
+    if (fds.empty() && !restarts_pending) break;
     poll(fds.data(), fds.size(), 100);
     for (auto& c : children) {
       if (!c.running) continue;
@@ -301,19 +310,25 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
           std::fprintf(stderr, "gondola launch: %s ended (%s)\n", c.spec->name.c_str(), exit_text(status).c_str());
         }
       } else if (!stopping && !stop_requested().load() && wants && c.restarts < c.spec->max_restarts) {
-        std::fprintf(stderr, "gondola launch: %s ended (%s); restart %d of %d\n", c.spec->name.c_str(),
-                     exit_text(status).c_str(), c.restarts + 1, c.spec->max_restarts);
+        const double pause_s = backoff_s(c.restarts + 1);
+        std::fprintf(stderr, "gondola launch: %s ended (%s); restart %d of %d in %.1f s, in safe (resume its "
+                     "components, then command them again)\n", c.spec->name.c_str(), exit_text(status).c_str(),
+                     c.restarts + 1, c.spec->max_restarts, pause_s);
+        c.exits.back()["restart_in_s"] = pause_s;
         close(c.stderr_fd);
         c.stderr_fd = -1;
-        std::this_thread::sleep_for(std::chrono::milliseconds(500));
-        // A stop asked for during the pause wins: nothing is started after SIGINT/SIGTERM.
-        if (!stop_requested().load()) {
-          ++c.restarts;
-          start_child(c, options, domain);
-        }
+        c.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(pause_s));
       } else if (!options.quiet || failed(status)) {
         std::fprintf(stderr, "gondola launch: %s ended (%s)\n", c.spec->name.c_str(), exit_text(status).c_str());
       }
+    }
+    // Restarts whose back-off is over; a stop asked for meanwhile wins: nothing starts after it.
+    for (auto& c : children) {
+      if (!c.restart_at || Clock::now() < *c.restart_at) continue;
+      c.restart_at.reset();
+      if (stopping || stop_requested().load()) continue;
+      ++c.restarts;
+      start_child(c, options, domain);
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     const bool done = !options.sim_time && options.duration_s && elapsed >= *options.duration_s;
@@ -321,6 +336,7 @@ nlohmann::json launch_deployment(const LaunchOptions& options) {
                         std::chrono::duration<double>(Clock::now() - *lockstep_broken_at).count() > kLockstepGraceS;
     if (!stopping && (stop_requested().load() || done || broken)) {
       stopping = true;
+      for (auto& c : children) c.restart_at.reset();
       stop_all(children, options.stop_timeout_s);
     }
   }

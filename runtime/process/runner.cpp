@@ -232,8 +232,21 @@ nlohmann::json run_deployment(const RunOptions& options, const Registry& registr
     link = std::make_unique<dds::LockstepLink>(assembly, lo);
   }
   assembly.start();
+  // A restarted process has lost what it was doing: it holds its actuators at their safe state
+  // and waits for the ground rather than pick up where a dead process left off.
+  nlohmann::json started_in_safe = nlohmann::json::array();
+  if (options.restart > 0) {
+    for (Component* c : assembly.components()) {
+      Reason reason{};
+      if (c->command_safe(reason)) started_in_safe.push_back(c->name());
+    }
+    if (!options.quiet)
+      std::fprintf(stderr, "gondola: restart %d: every component starts in safe; resume each (gondola resume NAME) "
+                   "and command it again\n", options.restart);
+  }
 
   nlohmann::json report = plan.report.is_object() ? plan.report : nlohmann::json::object();
+  if (options.restart > 0) report["restart"] = {{"number", options.restart}, {"started_in_safe", started_in_safe}};
   report["deployment"] = spec.name;
   report["file"] = spec.file;
   if (!options.process.empty()) report["process"] = options.process;

@@ -23,7 +23,7 @@ gondola_integration_test(ground_tools_test TIMEOUT 120 LIBS gondola_runtime_dds 
 gondola_integration_test(fault_tools_test TIMEOUT 180 LIBS gondola_runtime_dds nlohmann_json::nlohmann_json
                          PROPERTIES RUN_SERIAL TRUE)
 
-# gondola launch with real processes (fork/exec of build/gondola; private DDS domains 201..205).
+# gondola launch with real processes (fork/exec of build/gondola; private DDS domains 201..206 and 212).
 gondola_integration_test(launcher_test TIMEOUT 300 LIBS nlohmann_json::nlohmann_json PROPERTIES RUN_SERIAL TRUE)
 
 # The command line's answers to bad input (exit status 2 and the message), running build/gondola.

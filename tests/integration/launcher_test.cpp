@@ -189,6 +189,27 @@ TEST(Launcher, RestartPolicyAndExitStatuses) {
   EXPECT_TRUE(r["processes"]["fast"]["ok"].get<bool>());
 }
 
+// A restarted process has lost what it was doing: it comes back with every component in safe
+// (its actuators at their safe state) after the back-off, and its report says so.
+TEST(Launcher, ARestartedProcessComesBackInSafeAfterItsBackOff) {
+  Launch l = start_launch(kSource + "/tests/data/launch/restart.xml", 212, "restart-safe", {"--duration", "8"});
+  auto kids = wait_for_children(l.pid, 2, 20s);
+  ASSERT_EQ(kids.size(), 2u);
+  std::this_thread::sleep_for(1s);
+  kill(*kids.rbegin(), SIGKILL);  // the filter's process, started second
+  EXPECT_EQ(wait_exit(l.pid, 40s), 0);  // its restart ran to the end
+  const auto r = report_of(l);
+  ASSERT_TRUE(r.is_object());
+  const auto& f = r["processes"]["frame"];
+  EXPECT_EQ(f["restarts"].get<int>(), 1);
+  ASSERT_GE(f["exits"].size(), 1u);
+  EXPECT_DOUBLE_EQ(f["exits"][0].value("restart_in_s", 0.0), 0.5);
+  const auto& restart = f["report"]["restart"];
+  EXPECT_EQ(restart["number"].get<int>(), 1) << f.dump();
+  EXPECT_EQ(restart["started_in_safe"], nlohmann::json::array({"filter"}));
+  EXPECT_EQ(f["report"]["components"]["filter"]["state"], "safe") << f["report"]["components"].dump();
+}
+
 // A stop asked for while a restart waits its pause wins: no process is started after SIGINT.
 // The filter's process fails at once here (its --out is a file, not a directory), and SIGINT is
 // sent as soon as the launcher says it will restart it.

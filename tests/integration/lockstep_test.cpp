@@ -165,6 +165,13 @@ TEST(Lockstep, AKilledProcessStopsTheOthersWithItsNameAndNoResult) {
   const fs::path out = scratch("killed");
   std::map<std::string, Started> p;
   for (const char* name : {"acs", "pcm", "monitor"}) p[name] = start_process(name, out);
+  struct KillLeftovers {  // however the test ends, none is left running
+    std::map<std::string, Started>& p;
+    ~KillLeftovers() {
+      for (auto& [name, s] : p)
+        if (s.pid > 0 && kill(s.pid, SIGKILL) == 0) waitpid(s.pid, nullptr, 0);
+    }
+  } leftovers{p};
   // Running once all three have joined (the 300 s scenario takes about 20 s here: time to spare).
   const auto joined_by = std::chrono::steady_clock::now() + 60s;
   auto joined = [&] {
@@ -172,14 +179,27 @@ TEST(Lockstep, AKilledProcessStopsTheOthersWithItsNameAndNoResult) {
       if (read_file(s.log).find("every process joined") == std::string::npos) return false;
     return true;
   };
-  while (!joined() && std::chrono::steady_clock::now() < joined_by) std::this_thread::sleep_for(50ms);
-  ASSERT_TRUE(joined()) << read_file(p["acs"].log) << read_file(p["pcm"].log);
+  std::string ended_early;
+  while (!joined() && ended_early.empty() && std::chrono::steady_clock::now() < joined_by) {
+    std::this_thread::sleep_for(50ms);
+    for (auto& [name, s] : p) {
+      int status = 0;
+      if (s.pid > 0 && waitpid(s.pid, &status, WNOHANG) == s.pid) {
+        ended_early += name + " ended (status " + std::to_string(status) + ") ";
+        s.pid = -1;
+      }
+    }
+  }
+  ASSERT_TRUE(ended_early.empty()) << ended_early << read_file(p["acs"].log) << read_file(p["pcm"].log);
+  ASSERT_TRUE(joined()) << read_file(p["acs"].log) << read_file(p["pcm"].log) << read_file(p["monitor"].log);
   std::this_thread::sleep_for(1s);
   kill(p["pcm"].pid, SIGKILL);
   const auto killed_at = std::chrono::steady_clock::now();
   EXPECT_EQ(wait_exit(p["pcm"].pid, 10s), 128 + SIGKILL);
+  p["pcm"].pid = -1;
   for (const char* name : {"acs", "monitor"}) {
     EXPECT_EQ(wait_exit(p[name].pid, 30s), 1) << name;
+    p[name].pid = -1;
     const double stopped_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
     std::printf("%s stopped %.2f s after pcm was killed\n", name, stopped_s);  // measured, not asserted
     const std::string log = read_file(p[name].log);
