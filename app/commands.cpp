@@ -122,19 +122,20 @@ const std::vector<Command>& commands() {
        "  example: gondola param set modes max_accel_dps2 0.9 --domain 51",
        cmd_param},
       {"resume", "take a component of a running deployment out of fault or safe: `gondola resume az`",
-       "usage: gondola resume COMPONENT [--domain N] [--timeout S]\n"
+       "usage: gondola resume COMPONENT... [--domain N] [--timeout S]\n"
        "  a component in fault (it reported one: a fatal event, see `gondola topic echo gondola/events`) or\n"
        "  safe writes only its declared safe outputs (a DAC at 0, a drive off) until resumed. This sends the\n"
        "  reserved name 'resume' on gondola/parameter_set; the owning task applies it between steps, resets\n"
        "  the component as at start (its own on_resume) and answers on gondola/parameter_ack with the state\n"
-       "  now in force. A component that is running is refused with its state. Exit status: 0 accepted,\n"
-       "  1 refused (with the reason), 3 no answer within --timeout S (default 5).\n"
+       "  now in force. A component that is running is refused with its state. Several COMPONENTs are sent\n"
+       "  in turn (a restarted process's, all in safe). Exit status: 0 all accepted, 1 one refused (with\n"
+       "  the reason), 3 one had no answer within --timeout S (default 5).\n"
        "  --domain N  DDS domain (default: $GONDOLA_DOMAIN, else 0)\n"
        "  --security DIR [--identity NAME]  DDS Security (gondola security init; default identity ground)\n"
        "  example: gondola resume az --domain 51",
        cmd_resume},
       {"safe", "put a running component of a running deployment in safe: `gondola safe el`",
-       "usage: gondola safe COMPONENT [--domain N] [--timeout S]\n"
+       "usage: gondola safe COMPONENT... [--domain N] [--timeout S]\n"
        "  from its next step the component writes only its declared safe outputs (a DAC at 0, a drive off,\n"
        "  brakes on) until `gondola resume COMPONENT`. Sent as the reserved name 'safe' on\n"
        "  gondola/parameter_set and answered on gondola/parameter_ack with the state now in force; refused\n"

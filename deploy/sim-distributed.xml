@@ -20,7 +20,10 @@
       <component name="scorer" type="ClosedLoopScorer"/>
     </task>
   </process>
-  <process name="pcm" host="fc" restart="never">
+  <!-- A flight computer that fails is started again (after 0.5 s, doubling to 8 s), with every
+       component in safe: the modes ask the wheel loop for 0 deg/s in stop, pivot and elevation
+       drives idle, until the ground resumes them (gondola resume modes pivot el ...) and commands. -->
+  <process name="pcm" host="fc" restart="on-failure" max_restarts="3">
     <task name="frame" rate_hz="120" priority="60">
       <component name="sky" type="SkyClock"/>
       <component name="scenario" type="ScenarioPlayer"/>

@@ -1,5 +1,7 @@
 #include "runtime/component.hpp"
 
+#include <algorithm>
+
 #include <cstdarg>
 
 #include "runtime/fixed_text.hpp"
@@ -77,6 +79,10 @@ void Component::step(const Tick& tick) {
   }
   // Also in the step that found the fault: what on_step wrote is overwritten before anyone reads it.
   if (held()) write_safe_outputs(tick);
+}
+
+bool Component::has_safe_state() const {
+  return std::any_of(outputs_.begin(), outputs_.end(), [](const OutputBase* o) { return o->has_safe_sample(); });
 }
 
 void Component::write_safe_outputs(const Tick&) {

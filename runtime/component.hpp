@@ -65,6 +65,9 @@ class Component {
   // Between steps, from the ground (the "safe" pseudo-parameter): running -> safe, its safe
   // outputs written from the next step on. Refused with a reason in any other state.
   bool command_safe(Reason& reason);
+  // Whether the component has a safe state to hold (a safe sample on some output, or its own
+  // write_safe_outputs): what a restarted process starts in until the ground resumes it.
+  virtual bool has_safe_state() const;
 
   // Between steps: one parameter change with the component's cross-check. Allocation-free.
   // The text form is what deployments and commands carry ("true", "alpha_req", "0.5"); the

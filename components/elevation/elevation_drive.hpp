@@ -36,6 +36,7 @@ inline constexpr uint8_t kClearAbort = 1;
 class ElevationDrive final : public Component {
  public:
   explicit ElevationDrive(std::string name);
+  bool has_safe_state() const override { return true; }  // brakes on, then drive power off
 
   // theta_req, from the observing modes every frame; stale after 1 s (the move then stops).
   Input<msg::ElevationRequest> request{*this, "request", 1'000'000'000};

@@ -32,6 +32,7 @@ struct RunPlan {
   std::vector<TimedParameterSet> timed;  // simulated time only
   std::vector<TaskStall> stalls;         // simulated time only
   nlohmann::json report;                 // sections the observer wants in the report from the start
+  int restart = 0;  // > 0: the launcher restarted this process; the ground commands it again, not a schedule
 };
 
 class RunObserver {

@@ -215,6 +215,7 @@ nlohmann::json run_deployment(const RunOptions& options, const Registry& registr
   RunPlan plan;
   plan.duration_s = options.duration_s;
   plan.realtime = options.realtime;
+  plan.restart = options.restart;
   for (RunObserver* o : options.observers) o->prepare(assembly, plan);
   const double duration_s = plan.duration_s.value_or(10.0);
   if (options.realtime && (!plan.timed.empty() || !plan.stalls.empty()))
@@ -232,17 +233,21 @@ nlohmann::json run_deployment(const RunOptions& options, const Registry& registr
     link = std::make_unique<dds::LockstepLink>(assembly, lo);
   }
   assembly.start();
-  // A restarted process has lost what it was doing: it holds its actuators at their safe state
-  // and waits for the ground rather than pick up where a dead process left off.
+  // A restarted process has lost what it was doing: its components with a safe state hold it
+  // and wait for the ground rather than pick up where a dead process left off.
   nlohmann::json started_in_safe = nlohmann::json::array();
   if (options.restart > 0) {
+    std::string names;
     for (Component* c : assembly.components()) {
       Reason reason{};
-      if (c->command_safe(reason)) started_in_safe.push_back(c->name());
+      if (c->has_safe_state() && c->command_safe(reason)) {
+        started_in_safe.push_back(c->name());
+        names += " " + c->name();
+      }
     }
     if (!options.quiet)
-      std::fprintf(stderr, "gondola: restart %d: every component starts in safe; resume each (gondola resume NAME) "
-                   "and command it again\n", options.restart);
+      std::fprintf(stderr, "gondola: restart %d: starting in safe:%s; resume them (gondola resume%s) and command "
+                   "again\n", options.restart, names.c_str(), names.c_str());
   }
 
   nlohmann::json report = plan.report.is_object() ? plan.report : nlohmann::json::object();

@@ -26,8 +26,8 @@ struct RunOptions {
   int domain = -1;           // DDS domain (real time, lockstep); -1: the deployment's
   std::string security_dir;  // DDS Security (gondola security init); empty: the deployment's, if any
   bool dds = true;           // real time only: run the DDS bridge (cross-process ports, telemetry, commands)
-  // > 0: the launcher's n-th restart of this process after a failure. Every component then starts
-  // in safe (its safe outputs: the modes stopped, drives idle) until the ground resumes it.
+  // > 0: the launcher's n-th restart of this process after a failure. Every component with a safe
+  // state then starts in it (the modes stopped, drives idle) until the ground resumes it.
   int restart = 0;
   std::vector<RunObserver*> observers;  // not owned; prepared in order before start, finished after
 };

@@ -59,7 +59,8 @@ void ClosedLoopRun::prepare(Assembly& assembly, process::RunPlan& plan) {
   for (const auto& st : sc.stalls) plan.stalls.push_back(stall_of(st));
   apply_delays(assembly, sc);
   for (Component* c : assembly.components()) {
-    if (auto* p = dynamic_cast<ScenarioPlayer*>(c)) p->set_schedule(sc.commands);
+    // A restarted process does not replay the scenario's commands: the ground commands it again.
+    if (auto* p = dynamic_cast<ScenarioPlayer*>(c); p && plan.restart == 0) p->set_schedule(sc.commands);
     if (auto* s = dynamic_cast<ClosedLoopScorer*>(c)) {
       Reason reason{};
       s->set_parameter("max_trace_s", std::max(1.0, *plan.duration_s + 1.0), SetOrigin::deployment, reason);

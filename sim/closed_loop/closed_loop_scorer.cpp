@@ -84,12 +84,14 @@ void ClosedLoopScorer::close_frame(const Tick& tick) {
   const double true_mean = frame_true_sum_ / static_cast<double>(frame_n_);
   frame_request_ = frame_request_sum_ / static_cast<double>(frame_n_);
   const msg::PlantTruth& tr = truth.value();
-  const uint8_t mode = mode_status.has_value() ? mode_status->mode() : kStop;
+  // A stale status (the modes' process dead or held) is no scan: its frames are not scored.
+  const bool status_live = mode_status.has_value() && !mode_status.stale();
+  const uint8_t mode = status_live ? mode_status->mode() : kStop;
   // The region travels with the request: a frame in which the modes could not scan (e.g. no
   // pointing solution: rate held at 0) has none, and is counted as interrupted, not scored.
   const uint8_t region = frame_region_;
-  const bool turn_around = mode_status.has_value() && mode_status->is_turn_around();
-  const uint32_t half_scans = mode_status.has_value() ? mode_status->half_scans() : 0;
+  const bool turn_around = status_live && mode_status->is_turn_around();
+  const uint32_t half_scans = status_live ? mode_status->half_scans() : 0;
   ++frames_;
 
   // Scan bookkeeping: entering a scan mode restarts the warm-up, which ends warmup_half_scans

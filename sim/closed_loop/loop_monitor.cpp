@@ -1,5 +1,6 @@
 #include "sim/closed_loop/loop_monitor.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -35,13 +36,22 @@ void LoopMonitor::on_step(const Tick&) {
   const msg::LoopScore& s = score.value();
   last_rate_err_ = s.rate_err_rms_dps();
   last_true_err_ = s.rate_err_rms_true_dps();
-  const uint8_t mode = mode_status.has_value() ? mode_status->mode() : s.mode();
-  const std::string_view status = mode_status.has_value() ? text_of(mode_status->status()) : std::string_view();
+  // The modes' status is shown only while it is fresh: a dead or held flight computer's last
+  // status is not its present one.
+  std::array<char, 96> status{};
+  if (mode_status.has_value() && !mode_status.stale()) {
+    const std::string_view text = text_of(mode_status->status());
+    format_text(status, "%.*s", static_cast<int>(text.size()), text.data());
+  } else {
+    format_text(status, "modes: no status for %.1f s",
+                mode_status.has_value() ? static_cast<double>(mode_status.age_ns()) * 1e-9 : 0.0);
+  }
+  const char* mode = mode_status.has_value() && !mode_status.stale() ? mode_name(mode_status->mode()) : "?";
   scratch_.valid = true;
-  format_text(scratch_.text, "t %6.1f s  %-9s az %7.2f  rate %+6.2f/%+6.2f dps  err rms %.4f (true %.4f)  RW %+7.1f dps  el %.3f%s%.*s",
-              s.sim_time_s(), mode_name(mode), s.az_deg(), s.rate_request_dps(), s.rate_measured_dps(),
+  format_text(scratch_.text, "t %6.1f s  %-9s az %7.2f  rate %+6.2f/%+6.2f dps  err rms %.4f (true %.4f)  RW %+7.1f dps  el %.3f%s%s",
+              s.sim_time_s(), mode, s.az_deg(), s.rate_request_dps(), s.rate_measured_dps(),
               s.rate_err_rms_dps(), s.rate_err_rms_true_dps(), s.rw_speed_dps(), s.el_deg(),
-              status.empty() ? "" : "  ", static_cast<int>(status.size()), status.data());
+              status[0] ? "  " : "", status.data());
   shown_.write(scratch_);
 }
 

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <set>
 #include <string>
 #include <thread>
@@ -189,25 +190,33 @@ TEST(Launcher, RestartPolicyAndExitStatuses) {
   EXPECT_TRUE(r["processes"]["fast"]["ok"].get<bool>());
 }
 
-// A restarted process has lost what it was doing: it comes back with every component in safe
-// (its actuators at their safe state) after the back-off, and its report says so.
-TEST(Launcher, ARestartedProcessComesBackInSafeAfterItsBackOff) {
-  Launch l = start_launch(kSource + "/tests/data/launch/restart.xml", 212, "restart-safe", {"--duration", "8"});
-  auto kids = wait_for_children(l.pid, 2, 20s);
-  ASSERT_EQ(kids.size(), 2u);
-  std::this_thread::sleep_for(1s);
-  kill(*kids.rbegin(), SIGKILL);  // the filter's process, started second
-  EXPECT_EQ(wait_exit(l.pid, 40s), 0);  // its restart ran to the end
+// A restarted flight computer has lost what it was doing: after its back-off it comes back with
+// the components that have a safe state in it (the modes asking for 0 deg/s in stop, pivot and
+// elevation idle), does not replay the scenario, and its report says so.
+TEST(Launcher, ARestartedFlightComputerComesBackInSafeAfterItsBackOff) {
+  Launch l = start_launch(kSource + "/deploy/sim-distributed.xml", 212, "restart-safe",
+                          {"--duration", "12", "--scenario", "sine-scan-short"});
+  auto kids = wait_for_children(l.pid, 3, 20s);
+  ASSERT_EQ(kids.size(), 3u);
+  std::this_thread::sleep_for(4s);  // scanning
+  const pid_t pcm = *std::next(kids.begin());  // started second, after acs
+  kill(pcm, SIGKILL);
+  EXPECT_EQ(wait_exit(l.pid, 60s), 0);  // its restart ran to the end
   const auto r = report_of(l);
   ASSERT_TRUE(r.is_object());
-  const auto& f = r["processes"]["frame"];
-  EXPECT_EQ(f["restarts"].get<int>(), 1);
-  ASSERT_GE(f["exits"].size(), 1u);
-  EXPECT_DOUBLE_EQ(f["exits"][0].value("restart_in_s", 0.0), 0.5);
-  const auto& restart = f["report"]["restart"];
-  EXPECT_EQ(restart["number"].get<int>(), 1) << f.dump();
-  EXPECT_EQ(restart["started_in_safe"], nlohmann::json::array({"filter"}));
-  EXPECT_EQ(f["report"]["components"]["filter"]["state"], "safe") << f["report"]["components"].dump();
+  const auto& p = r["processes"]["pcm"];
+  EXPECT_EQ(p["restarts"].get<int>(), 1) << p.dump();
+  ASSERT_GE(p["exits"].size(), 1u);
+  EXPECT_EQ(p["exits"][0]["status"], "killed by SIGKILL");
+  EXPECT_DOUBLE_EQ(p["exits"][0].value("restart_in_s", 0.0), 0.5);
+  const auto& restart = p["report"]["restart"];
+  EXPECT_EQ(restart["number"].get<int>(), 1) << p["report"].dump();
+  EXPECT_EQ(restart["started_in_safe"], nlohmann::json::array({"modes", "pivot", "el"}));
+  for (const char* c : {"modes", "pivot", "el"}) EXPECT_EQ(p["report"]["components"][c]["state"], "safe") << c;
+  EXPECT_EQ(p["report"]["components"]["sky"]["state"], "running");
+  std::ifstream in(l.out + "/launcher.log");
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(log.find("pcm ended (killed by SIGKILL); restart 1 of 3 in 0.5 s, in safe"), std::string::npos) << log;
 }
 
 // A stop asked for while a restart waits its pause wins: no process is started after SIGINT.
