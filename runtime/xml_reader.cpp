@@ -1,5 +1,7 @@
 #include "runtime/xml_reader.hpp"
 
+#include "runtime/fixed_text.hpp"
+
 #include <libxml/parser.h>
 
 #include <cmath>
@@ -7,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <vector>
 
 namespace gondola {
 
@@ -96,8 +100,16 @@ void XmlReader::allowed_attributes(xmlNode* node, std::initializer_list<const ch
     for (const char* allowed : names) ok = ok || n == allowed;
     if (!ok) {
       std::string list;
-      for (const char* allowed : names) list += std::string(list.empty() ? "" : ", ") + allowed;
-      problem(node, "unknown attribute '" + n + "'; allowed here: " + list);
+      std::vector<std::string_view> candidates;
+      for (const char* allowed : names) {
+        list += std::string(list.empty() ? "" : ", ") + allowed;
+        candidates.emplace_back(allowed);
+      }
+      const std::string_view hint = nearest_name(n, candidates);
+      // Worded as the schema's errors are (runtime/deployment_schema.cpp).
+      problem(node, "unknown attribute '" + n + "'" +
+                        (hint.empty() ? "; allowed here: " : "; did you mean '" + std::string(hint) + "'? allowed here: ") +
+                        list);
     }
   }
 }

@@ -64,7 +64,8 @@ void parse_stall(XmlReader& r, xmlNode* n, Scenario& s) {
   st.for_ms = r.number(n, "for_ms", 0.001, 1e7, "ms").value_or(0);
   if (!r.attr(n, "for_ms")) r.problem(n, "missing attribute 'for_ms' (e.g. for_ms=\"5\")");
   if (st.for_ms > st.every_ms)
-    r.problem(n, "for_ms=\"" + std::to_string(st.for_ms) + "\" is longer than every_ms: a task stalled all the time never runs");
+    r.problem(n, "for_ms=\"" + r.attr(n, "for_ms").value_or("") + "\" is longer than every_ms=\"" +
+                     r.attr(n, "every_ms").value_or("") + "\": a task stalled all the time never runs");
   st.from_s = r.number(n, "from_s", 0, 1e7, "s").value_or(0);
   st.until_s = r.number(n, "until_s", 0, 1e7, "s").value_or(1e7);
   if (const auto regular = r.attr(n, "regular")) {

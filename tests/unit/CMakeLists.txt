@@ -42,6 +42,8 @@ gondola_unit_test(dds_fault_test SOURCES dds_fault_test.cpp LIBS gondola_runtime
 # The broken-deployment table (tests/data/broken) through the commands' own loading, and the CLI on it.
 gondola_unit_test(deployment_table_test SOURCES deployment_table_test.cpp LIBS gondola_process gondola_components)
 gondola_unit_test(cyclictest_parse_test SOURCES cyclictest_parse_test.cpp LIBS gondola_process)
+gondola_unit_test(scenario_table_test SOURCES scenario_table_test.cpp LIBS gondola_process gondola_components gondola_closed_loop)
+target_compile_definitions(scenario_table_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(deployment_table_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            GONDOLA_EXECUTABLE="$<TARGET_FILE:gondola>")
 add_dependencies(deployment_table_test gondola)
