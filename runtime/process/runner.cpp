@@ -113,6 +113,49 @@ nlohmann::json lockstep_json(const dds::LockstepStats& s) {
           {"samples_received", s.samples_received}, {"bytes_sent", s.bytes_sent}, {"waited_s", s.waited_s}};
 }
 
+// A lockstep run that did not reach its end has no result (the others' samples stopped coming):
+// its report says why, with no section an observer would add, and it throws.
+void run_lockstep(Assembly& assembly, double duration_s, const RunOptions& options, nlohmann::json& events,
+                  TimedParameters& timed, const std::vector<TaskStall>& stalls, dds::LockstepLink& link,
+                  nlohmann::json& report) {
+  std::string failure;
+  try {
+    if (link.join(stop_requested())) {
+      if (!options.quiet) std::fprintf(stderr, "gondola: lockstep: every process joined; running\n");
+      run_simulated(assembly, duration_s, options, events, timed, stalls, &link);
+    }
+  } catch (const dds::LockstepError& e) {
+    failure = e.what();
+  }
+  report["lockstep"] = lockstep_json(link.stats());
+  if (failure.empty() && stop_requested().load()) failure = "stopped before the end (a signal)";
+  if (failure.empty()) return;
+  link.farewell(failure);
+  report["lockstep"]["error"] = failure;
+  report["result"] = "none: the lockstep run did not reach its end";
+  report["events"] = events;
+  if (!options.out_dir.empty()) write_json(options.out_dir, "report.json", report);
+  throw dds::LockstepError(failure);
+}
+
+// A restarted process has lost what it was doing: its components with a safe state hold it and
+// wait for the ground rather than pick up where a dead process left off.
+nlohmann::json hold_in_safe_after_restart(Assembly& assembly, const RunOptions& options) {
+  nlohmann::json held = nlohmann::json::array();
+  std::string names;
+  for (Component* c : assembly.components()) {
+    Reason reason{};
+    if (c->has_safe_state() && c->command_safe(reason)) {
+      held.push_back(c->name());
+      names += " " + c->name();
+    }
+  }
+  if (!options.quiet)
+    std::fprintf(stderr, "gondola: restart %d: starting in safe:%s; resume them (gondola resume%s) and command again\n",
+                 options.restart, names.c_str(), names.c_str());
+  return {{"number", options.restart}, {"started_in_safe", held}};
+}
+
 void run_realtime(Assembly& assembly, double duration_s, const RunOptions& options, nlohmann::json& events,
                   nlohmann::json& report) {
   // Before any thread exists (DDS's, the bridge's, the tasks'): they all inherit this CPU set.
@@ -233,25 +276,8 @@ nlohmann::json run_deployment(const RunOptions& options, const Registry& registr
     link = std::make_unique<dds::LockstepLink>(assembly, lo);
   }
   assembly.start();
-  // A restarted process has lost what it was doing: its components with a safe state hold it
-  // and wait for the ground rather than pick up where a dead process left off.
-  nlohmann::json started_in_safe = nlohmann::json::array();
-  if (options.restart > 0) {
-    std::string names;
-    for (Component* c : assembly.components()) {
-      Reason reason{};
-      if (c->has_safe_state() && c->command_safe(reason)) {
-        started_in_safe.push_back(c->name());
-        names += " " + c->name();
-      }
-    }
-    if (!options.quiet)
-      std::fprintf(stderr, "gondola: restart %d: starting in safe:%s; resume them (gondola resume%s) and command "
-                   "again\n", options.restart, names.c_str(), names.c_str());
-  }
-
   nlohmann::json report = plan.report.is_object() ? plan.report : nlohmann::json::object();
-  if (options.restart > 0) report["restart"] = {{"number", options.restart}, {"started_in_safe", started_in_safe}};
+  if (options.restart > 0) report["restart"] = hold_in_safe_after_restart(assembly, options);
   report["deployment"] = spec.name;
   report["file"] = spec.file;
   if (!options.process.empty()) report["process"] = options.process;
@@ -262,26 +288,7 @@ nlohmann::json run_deployment(const RunOptions& options, const Registry& registr
   if (options.realtime) {
     run_realtime(assembly, duration_s, options, events, report);
   } else if (link) {
-    // A lockstep run that did not reach its end has no result: the others' samples stopped coming.
-    std::string failure;
-    try {
-      if (link->join(stop_requested())) {
-        if (!options.quiet) std::fprintf(stderr, "gondola: lockstep: every process joined; running\n");
-        run_simulated(assembly, duration_s, options, events, timed, plan.stalls, link.get());
-      }
-    } catch (const dds::LockstepError& e) {
-      failure = e.what();
-    }
-    report["lockstep"] = lockstep_json(link->stats());
-    if (failure.empty() && stop_requested().load()) failure = "stopped before the end (a signal)";
-    if (!failure.empty()) {
-      link->farewell(failure);
-      report["lockstep"]["error"] = failure;
-      report["result"] = "none: the lockstep run did not reach its end";
-      report["events"] = events;
-      if (!options.out_dir.empty()) write_json(options.out_dir, "report.json", report);
-      throw dds::LockstepError(failure);
-    }
+    run_lockstep(assembly, duration_s, options, events, timed, plan.stalls, *link, report);
   } else {
     run_simulated(assembly, duration_s, options, events, timed, plan.stalls, nullptr);
   }
