@@ -215,7 +215,9 @@ TEST_F(FaultTools, SafeHoldsTheComponentWithoutAFaultUntilResumed) {
 
 TEST_F(FaultTools, ResumeWithoutAComponentIsAUsageError) {
   EXPECT_EQ(gondola("resume" + kDomainArg).status, 2);
-  EXPECT_EQ(gondola("resume pivot az" + kDomainArg).status, 2);
+  // Several components are resumed in turn (a restarted process's); an empty name among them is
+  // refused before anything is sent.
+  EXPECT_EQ(gondola("resume pivot ''" + kDomainArg).status, 2);
 }
 
 }  // namespace
