@@ -177,6 +177,9 @@ TEST_F(RunningPcm, ParameterSetIsAcceptedWithTheValueInForceOrRefusedOutOfRange)
 
 TEST_F(RunningPcm, ACommandToAComponentNobodyRunsTimesOutNamingTheComponentsSeen) {
   Commander commander(kDomain);
+  // The commander meets the running modes first, so that its answer below can name them however
+  // slowly discovery goes (under ThreadSanitizer 2 s once saw only the plant's topics).
+  ASSERT_EQ(commander.send("modes", "command", mode_command(0), kTimeoutS).status, Status::accepted);
   const CommandOutcome lost = commander.send("mdoes", "command", mode_command(0), 2.0);
   EXPECT_EQ(lost.status, Status::timeout);
   EXPECT_THAT(lost.reason, HasSubstr("cmd/mdoes/command"));
