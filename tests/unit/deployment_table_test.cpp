@@ -10,13 +10,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "runtime/process/deployment_check.hpp"
 #include "runtime/registry.hpp"
 #include "tests/command_line.hpp"
+#include "tests/expectation_table.hpp"
 
 namespace gondola {
 namespace {
@@ -26,29 +26,14 @@ namespace fs = std::filesystem;
 const fs::path kSource = GONDOLA_SOURCE_DIR;
 const fs::path kData = kSource / "tests" / "data";
 
-std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
-  return s;
-}
+using testing::replace_all;
 
-std::string first_line(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  return line;
-}
-
-// "<!-- expect: broken/x.xml:12: <connect>: message -->" gives the text after "expect: ". The
-// list of known component types grows with the build, so it is written as {known types}.
+// The expectation's text; the list of known component types grows with the build, so it is
+// written as {known types}.
 std::string expected_problem(const fs::path& file) {
-  const std::string line = first_line(file);
-  const std::string open = "<!-- expect: ", close = " -->";
-  if (line.rfind(open, 0) != 0 || line.size() < open.size() + close.size() ||
-      line.compare(line.size() - close.size(), close.size(), close) != 0)
-    return "(no expectation on the first line of " + file.filename().string() + ")";
   std::string types;
   for (const auto& t : all_components().types()) types += (types.empty() ? "" : ", ") + t;
-  return replace_all(line.substr(open.size(), line.size() - open.size() - close.size()), "{known types}", types);
+  return replace_all(testing::expected_problem_line(file), "{known types}", types);
 }
 
 // Every problem the commands would print, one a line, with paths relative to tests/data.
@@ -61,13 +46,7 @@ std::string problems_of(const fs::path& file) {
   return "(no error)";
 }
 
-std::vector<std::string> broken_cases() {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(kData / "broken"))
-    if (entry.is_regular_file() && entry.path().extension() == ".xml") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> broken_cases() { return testing::xml_cases(kData / "broken"); }
 
 class BrokenDeployment : public ::testing::TestWithParam<std::string> {};
 
