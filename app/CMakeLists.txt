@@ -12,13 +12,14 @@ add_library(gondola_app STATIC
   cmd_run.cpp
   cmd_security.cpp
   cmd_sky.cpp
+  cmd_soak.cpp
   cmd_topic.cpp
   commands.cpp
   preview_elevation.cpp
   preview_scan.cpp)
 gondola_target_defaults(gondola_app)
 target_link_libraries(gondola_app PUBLIC gondola_process gondola_components gondola_coverage gondola_previews gondola_report
-  gondola_runtime_dds nlohmann_json::nlohmann_json)
+  gondola_runtime_dds gondola_soak nlohmann_json::nlohmann_json)
 
 add_executable(gondola main.cpp)
 gondola_target_defaults(gondola)

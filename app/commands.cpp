@@ -188,6 +188,22 @@ const std::vector<Command>& commands() {
        "  --track-ra DEG the track point's RA; --el-every N: elevation follows it every n-th turn-around\n"
        "  --width PX     width of the figure's map (default 1600; its height is half)",
        cmd_coverage},
+      {"soak", "the deployment across two hosts (network namespaces), faults injected while it scans",
+       "usage: gondola soak DEPLOY.xml --faults FILE [--duration S] [--out DIR] [--domain N] [--scenario NAME] [--quiet]\n"
+       "       gondola soak analyse DIR\n"
+       "  runs DEPLOY.xml on real time across two hosts made of network namespaces joined by a veth (its\n"
+       "  first host alone, the others beside the ground), with the scan of --scenario (default\n"
+       "  sine-scan-short), and injects the faults of FILE (deploy/faults/: kill, stop, link_down,\n"
+       "  packet_loss, rogue). As the ground, it resumes a restarted process's components and commands the\n"
+       "  scan again. For every fault: time to each safe state it must trigger, time each side saw a process\n"
+       "  lost, time to recovery and to an az rate error back under 0.02 deg/s RMS; and the gates (no\n"
+       "  process died unless killed, no reliable sample lost and no warning outside the faults' windows,\n"
+       "  resident memory growth < 5 %). Writes DIR/report.json (default DIR: soak-out) and prints the\n"
+       "  table; exit status 1 if a gate failed. Needs root. docs/soak.md.\n"
+       "  analyse DIR   the analysis of a soak's output again (DIR/report.json rewritten, the table printed)\n"
+       "  --duration S  wall seconds (default 300)\n"
+       "  --domain N    DDS domain (default 218); the namespaces are named after it",
+       cmd_soak},
       {"preview", "operator previews: `gondola preview scan|elevation --out DIR`",
        "usage: gondola preview scan|elevation [options]\n"
        "  elevation [--from DEG] [--to DEG] [--step DEG] --out DIR\n"

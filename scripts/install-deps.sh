@@ -11,7 +11,7 @@ packages=(
   liberfa-dev libhealpix-cxx-dev libcfitsio-dev
   libxml2-dev libxml2-utils libtinyxml2-dev nlohmann-json3-dev
   libcairo2-dev libgetdata-dev
-  iproute2 procps rt-tests
+  iproute2 procps rt-tests nftables util-linux
   cyclonedds-dev cyclonedds-tools
   openssl tcpdump
   clang-14 libclang-rt-14-dev

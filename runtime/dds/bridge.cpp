@@ -237,7 +237,7 @@ void Bridge::start() {
   if (in_thread_.joinable()) return;
   stop_ = false;
   started_ns_ = monotonic_ns();
-  next_health_ns_ = started_ns_;
+  next_health_ns_ = next_heartbeat_ns_ = started_ns_;
   stamp_to_wall_ns_ = wall_ns() - options_.now_ns();
   waitset_ = std::make_unique<fdds::WaitSet>();
   stop_condition_ = std::make_unique<fdds::GuardCondition>();
@@ -303,7 +303,8 @@ void Bridge::run_outbound() {
   // A last pass, so nothing written before stop is left behind.
   pump_outbound();
   service(monotonic_ns());
-  publish_health(monotonic_ns());
+  publish_heartbeat(monotonic_ns());
+  publish_timing();
 }
 
 void Bridge::pump_outbound() {
@@ -314,15 +315,20 @@ void Bridge::service(int64_t mono) {
   send_parameter_acks();
   publish_events();
   publish_security_denials();
+  if (mono >= next_heartbeat_ns_) {
+    publish_heartbeat(mono);
+    next_heartbeat_ns_ += kHeartbeatPeriodNs;
+    if (next_heartbeat_ns_ < mono) next_heartbeat_ns_ = mono + kHeartbeatPeriodNs;
+  }
   if (mono >= next_health_ns_) {
-    publish_health(mono);
+    publish_timing();
     publish_links();
     next_health_ns_ += 1'000'000'000;
     if (next_health_ns_ < mono) next_health_ns_ = mono + 1'000'000'000;
   }
 }
 
-void Bridge::publish_health(int64_t mono_ns) {
+void Bridge::publish_heartbeat(int64_t mono_ns) {
   msg::Heartbeat hb;
   hb.header().seq(++heartbeat_seq_);
   hb.header().stamp_ns(options_.now_ns());
@@ -335,6 +341,9 @@ void Bridge::publish_health(int64_t mono_ns) {
   for (const auto& task : assembly_.tasks()) process_held.add(task->components());
   process_held.into(hb);
   heartbeat_->write(&hb);
+}
+
+void Bridge::publish_timing() {
   for (const auto& task : assembly_.tasks()) {
     msg::TaskTiming t;
     t.header().seq(++timing_seq_);

@@ -14,7 +14,7 @@
 //  - each command queue (QueuedInput): "cmd/<component>/<port>", for the ground;
 //  - each output that delivers every sample (Delivery::every: acknowledgements, commands):
 //    "<component>.<port>" (reliable), so a commander sees the answer;
-//  - health: "gondola/heartbeat" and "gondola/timing" at 1 Hz, "gondola/events";
+//  - health: "gondola/heartbeat" at 4 Hz and "gondola/timing" at 1 Hz, "gondola/events";
 //  - parameters: "gondola/parameter_set" in, routed to the owning task between its steps,
 //    and "gondola/parameter_ack" out.
 #include <atomic>
@@ -133,7 +133,8 @@ class Bridge {
   void take_inbound(fdds::Condition* which);
   void pump_outbound();
   void service(int64_t mono_ns);
-  void publish_health(int64_t now_ns);
+  void publish_heartbeat(int64_t now_ns);  // 4 Hz: a lost process shows within a second
+  void publish_timing();                   // task timing, 1 Hz
   void route_parameter_sets();
   void send_parameter_acks();
   void publish_events();
@@ -171,7 +172,8 @@ class Bridge {
   uint64_t heartbeat_seq_ = 0, timing_seq_ = 0, event_seq_ = 0;
   std::atomic<uint64_t> ack_seq_{0};  // both threads acknowledge
   int64_t stamp_to_wall_ns_ = 0;      // executor time base -> wall clock, fixed at start
-  int64_t next_health_ns_ = 0;
+  int64_t next_health_ns_ = 0, next_heartbeat_ns_ = 0;
+  static constexpr int64_t kHeartbeatPeriodNs = 250'000'000;
   int64_t started_ns_ = 0;
   std::atomic<bool> stop_{false};
   Doorbell doorbell_;

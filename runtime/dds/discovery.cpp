@@ -117,7 +117,7 @@ uint64_t TopicCatalog::changes() const {
 }
 
 ListeningParticipant::ListeningParticipant(const Domain& domain, const std::string& name)
-    : participant(domain, name, "", &catalog, true) {
+    : participant(domain, name, "", &catalog, true, kGroundToolLeaseS) {
   catalog.ignore_participant(participant.raw()->guid().guidPrefix);
 }
 

@@ -83,3 +83,7 @@ gondola_unit_test(scenario_file_test SOURCES scenario_file_test.cpp LIBS gondola
 target_compile_definitions(scenario_file_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gondola_unit_test(security_init_test SOURCES security_init_test.cpp LIBS gondola_process gondola_components)
 target_compile_definitions(security_init_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gondola_unit_test(fault_plan_test SOURCES fault_plan_test.cpp LIBS gondola_soak gondola_components)
+target_compile_definitions(fault_plan_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gondola_unit_test(soak_analysis_test SOURCES soak_analysis_test.cpp LIBS gondola_soak gondola_components)
+target_compile_definitions(soak_analysis_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
