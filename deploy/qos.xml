@@ -27,9 +27,13 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
-            <!-- A dead participant is noticed only when its own lease expires (20 s by default;
-                 docs/platform-notes.md): keep it short. -->
-            <leaseDuration><sec>2</sec></leaseDuration>
+            <!-- A dead participant is noticed only when its own lease expires (20 s by default),
+                 but a process stopped for longer than the lease (SIGSTOP, a hung host) is dropped by
+                 the others while it drops none of them, and Fast DDS 2.9.1 never matches the two
+                 again (docs/platform-notes.md): 5 s, longer than the soak's freezes and link
+                 outages. Safety never waits for it: inputs go stale in 50-100 ms, and heartbeats
+                 (4 Hz) tell the ground within a second. -->
+            <leaseDuration><sec>5</sec></leaseDuration>
             <leaseAnnouncement><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>

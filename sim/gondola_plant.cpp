@@ -182,12 +182,17 @@ void GondolaPlant::advance(const Tick& tick) {
   const HeldInputs now = hold_inputs(tick);
   use_inputs(inputs_during_interval(now, tick.time_ns - last_tick_ns_));
   const double t_end = static_cast<double>(tick.time_ns - t0_ns_) * 1e-9;
+  // A tick after a gap (its process stopped, releases skipped) covers many periods, and the fast
+  // integrator's fixed step is stable only near one period: a 2 s interval taken at once spun the
+  // simulated gondola at 370 deg/s. Such an interval is integrated a period at a time.
+  const double period_s = static_cast<double>(tick.period_ns) * 1e-9;
   int handled = 0;
   while (t_end > t_s_) {
+    const double t_stop = period_s > 0 && t_end - t_s_ > 1.5 * period_s ? t_s_ + period_s : t_end;
     // A root can land a hair before the tick; SUNDIALS refuses intervals near round-off.
-    if (t_end - t_s_ <= 1e-12 * std::max(1.0, t_end)) {
-      t_s_ = t_end;
-      break;
+    if (t_stop - t_s_ <= 1e-12 * std::max(1.0, t_stop)) {
+      t_s_ = t_stop;
+      continue;
     }
     if (pending_) {
       integrator_->restart(t_s_, y_, *pending_);
@@ -195,9 +200,9 @@ void GondolaPlant::advance(const Tick& tick) {
     }
     const StateVector before = y_;
     const double t_before = t_s_;
-    Advance r = integrator_->advance(t_end, t_s_, y_);
+    Advance r = integrator_->advance(t_stop, t_s_, y_);
     if (!std::all_of(y_.begin(), y_.end(), [](double v) { return std::isfinite(v); })) r = Advance::failed;
-    if (r == Advance::reached) break;
+    if (r == Advance::reached) continue;
     if (r == Advance::failed) {
       ++integrator_failures_;
       events().raise(ev_integrator_, "integrator failed at t = %.6f s: %s (state held)", t_before,

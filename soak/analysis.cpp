@@ -259,12 +259,19 @@ json analyse(const SoakInputs& in) {
     json& f = faults[i];
     const double rec_at = recovered[i];
     const std::string label = f["fault"].get<std::string>();
+    // ... and before the next fault that cuts the loop: what it does is its own.
+    double next_cut = in.duration_s;
+    for (std::size_t j = i + 1; j < faults.size(); ++j)
+      if (!faults[j]["safe_states"].empty()) {
+        next_cut = faults[j].value("injected_s", in.duration_s) - 0.5;
+        break;
+      }
     double under_at = NAN, under_rms = NAN;
     if (std::isfinite(rec_at))
       for (std::size_t k = 0; k < sums.size(); ++k) {
         const double t = sums[k][0];
         if (t < rec_at + kRateWindowS) continue;
-        if (t > rec_at + bar_within_s || t > in.duration_s) break;
+        if (t > rec_at + bar_within_s || t > next_cut) break;
         if (overlaps_other(t - kRateWindowS, t, i)) continue;
         std::size_t j = k;
         while (j > 0 && sums[j - 1][0] >= t - kRateWindowS) --j;
@@ -285,7 +292,7 @@ json analyse(const SoakInputs& in) {
       if (std::isfinite(rec_at))
         failures.push_back(label + ": az rate error not back under " + fmt("%.3f", kRateBarDps) +
                            " deg/s RMS (scanning frames of " + fmt("%.0f s", kRateWindowS) + ") within " +
-                           fmt("%.0f s", bar_within_s) + " of its recovery, outside other faults' windows");
+                           fmt("%.0f s", bar_within_s) + " of its recovery and before the next fault that cuts the loop");
     }
   }
   windows.push_back({in.duration_s - 1, 1e9});  // the end: the launchers stop their processes one host after another

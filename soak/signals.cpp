@@ -31,7 +31,8 @@ std::vector<WatchedTopic> watched_topics() {
   events.min_severity_field = "severity";
   topics.push_back(events);
   topics.push_back(topic(kLinksTopic, {"process_name", "topic", "direction"}, {"reliable", "lost"}, 0));
-  WatchedTopic score = topic(kScoreTopic, {}, {"rate_err_rms_dps", "scored_frames", "mode"}, 3.0);  // 1 Hz
+  WatchedTopic score = topic(kScoreTopic, {}, {"rate_err_rms_dps", "scored_frames", "mode", "az_deg", "rate_request_dps", "rate_measured_dps", "rw_speed_dps"},
+                               3.0);  // 1 Hz
   score.on_change = false;
   score.every_s = 0.5;
   topics.push_back(score);

@@ -1,6 +1,7 @@
 #include "soak/soak_run.hpp"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -246,8 +247,9 @@ struct Run {
           rec["error"] = "no running process " + f.process;
           break;
         }
-        rec["ended_s"] = now_s() - t0;
         rec["ground"] = command_again(f.process, pid);
+        // The fault ends when the process is back (the ground's part after that is recovery).
+        rec["ended_s"] = rec["ground"].empty() || !rec["ground"][0].contains("t_s") ? now_s() - t0 : rec["ground"][0]["t_s"].get<double>();
         break;
       }
       case FaultKind::stop: {
@@ -333,13 +335,17 @@ nlohmann::json run_soak(const SoakOptions& o) {
   std::snprintf(duration, sizeof duration, "%.9g", o.duration_s);
   run.t0 = now_s();
   std::vector<std::unique_ptr<Child>> launchers, watchers;
+  // Two computers share this machine's CPUs: the second host and the soak's own processes keep to
+  // CPU 0, so that the first host's real-time CPUs stay its own, as on separate machines.
+  const std::string second_cpus = std::thread::hardware_concurrency() > 1 ? "0" : "";
   for (const auto& h : host_names) {
     const int side = run.side_of_host[h];
     const std::string hostname = side == 0 ? "soak-" + h : "soak-ground";
     launchers.push_back(std::make_unique<Child>(
         hosts.on_host(side, hostname,
                       {bin, "launch", o.deployment_file, "--host", h, "--domain", domain, "--scenario", o.scenario,
-                       "--duration", duration, "--out", o.out_dir + "/" + h}),
+                       "--duration", duration, "--out", o.out_dir + "/" + h},
+                      side == 0 ? "" : second_cpus),
         o.out_dir + "/" + h + ".log"));
   }
   char watch_s[32];
@@ -348,7 +354,8 @@ nlohmann::json run_soak(const SoakOptions& o) {
     watchers.push_back(std::make_unique<Child>(
         hosts.on_host(side, side == 0 ? "soak-" + host_names[0] : "soak-ground",
                       {bin, "soak", "watch", "--domain", domain, "--duration", watch_s, "--out",
-                       o.out_dir + "/watch-" + std::to_string(side) + ".jsonl"}),
+                       o.out_dir + "/watch-" + std::to_string(side) + ".jsonl"},
+                      second_cpus),
         o.out_dir + "/watch-" + std::to_string(side) + ".log"));
   std::vector<std::string> names;
   for (const auto& p : run.spec.processes) names.push_back(p.name);
@@ -356,6 +363,12 @@ nlohmann::json run_soak(const SoakOptions& o) {
 
   // This process is the ground from here on: its commands leave from the second host.
   hosts.enter(1);
+  if (!second_cpus.empty()) {
+    cpu_set_t cpus;
+    CPU_ZERO(&cpus);
+    CPU_SET(0, &cpus);
+    sched_setaffinity(0, sizeof cpus, &cpus);
+  }
   run.ground = std::make_unique<dds::Commander>(dds::Domain(o.domain));
   run.say("%zu faults over %.0f s on domain %d; hosts: %s alone, the rest beside the ground", run.faults.size(),
           o.duration_s, o.domain, host_names[0].c_str());

@@ -54,9 +54,10 @@ TwoHosts::~TwoHosts() {
   for (const auto& n : netns_) run_quietly("ip netns del " + n);
 }
 
-std::vector<std::string> TwoHosts::on_host(int side, const std::string& hostname,
-                                           const std::vector<std::string>& argv) const {
+std::vector<std::string> TwoHosts::on_host(int side, const std::string& hostname, const std::vector<std::string>& argv,
+                                           const std::string& cpus) const {
   std::string line = "hostname " + hostname + " && exec";
+  if (!cpus.empty()) line += " taskset -c " + cpus;
   for (const auto& a : argv) line += " '" + a + "'";
   return {"/usr/sbin/ip", "netns", "exec", netns_[side], "unshare", "-u", "sh", "-c", line};
 }

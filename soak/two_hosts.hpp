@@ -17,8 +17,10 @@ class TwoHosts {
   TwoHosts& operator=(const TwoHosts&) = delete;
 
   const std::string& netns(int side) const { return netns_[side]; }
-  // argv that runs `argv` on host `side` with `hostname` as its host name (its own UTS namespace).
-  std::vector<std::string> on_host(int side, const std::string& hostname, const std::vector<std::string>& argv) const;
+  // argv that runs `argv` on host `side` with `hostname` as its host name (its own UTS namespace),
+  // kept to the CPUs `cpus` (taskset's list, e.g. "0") unless empty.
+  std::vector<std::string> on_host(int side, const std::string& hostname, const std::vector<std::string>& argv,
+                                   const std::string& cpus = "") const;
   // Moves the calling thread (and the threads it starts afterwards) onto host `side`.
   void enter(int side) const;
 

@@ -27,11 +27,11 @@ namespace gondola::dds {
 void load_qos_profiles(const std::string& path);
 
 // A ground tool's lease: the flight processes' own (deploy/qos.xml's leaseDuration). With the
-// default 20 s, an outage between 2 and 20 s (a link down, a stopped process) left the tool
-// dropped by nobody while it had dropped the process: Fast DDS 2.9.1 then never matched the two
-// again (the process ignores the rediscovering tool's endpoint requests), and the tool saw nothing
-// of that process until it restarted. Equal leases make both sides drop and rediscover each other.
-inline constexpr double kGroundToolLeaseS = 2.0;
+// default 20 s, an outage between their lease and 20 s (a link down, a stopped process) left the
+// tool dropped by nobody while it had dropped the process: Fast DDS 2.9.1 then never matched the
+// two again, and the tool saw nothing of that process until it restarted (docs/platform-notes.md).
+// Equal leases make both sides of a lost link drop and rediscover each other.
+inline constexpr double kGroundToolLeaseS = 5.0;
 
 class Participant {
  public:

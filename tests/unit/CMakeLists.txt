@@ -67,6 +67,7 @@ gondola_unit_test(modes_science_scan_test SOURCES modes/science_scan_test.cpp LI
 gondola_unit_test(hwp_test SOURCES hwp_test.cpp LIBS gondola_hwp)
 gondola_unit_test(coverage_test SOURCES coverage_test.cpp LIBS gondola_coverage)
 gondola_unit_test(plant_yaw_test SOURCES plant_yaw_test.cpp LIBS gondola_sim)
+gondola_unit_test(plant_gap_test SOURCES plant_gap_test.cpp LIBS gondola_sim)
 gondola_unit_test(plant_torsion_test SOURCES plant_torsion_test.cpp LIBS gondola_sim)
 gondola_unit_test(plant_pivot_test SOURCES plant_pivot_test.cpp LIBS gondola_sim)
 gondola_unit_test(plant_gyro_test SOURCES plant_gyro_test.cpp LIBS gondola_sim)
