@@ -73,7 +73,7 @@ int cmd_soak(const std::vector<std::string>& argv) {
     throw cli::UsageError(e.what());
   }
   std::fprintf(stderr, "%s", soak::summary_text(report).c_str());
-  std::fprintf(stderr, "report: %s/report.json\n", o.out_dir.c_str());
+  std::fprintf(stderr, "report: %s/report.json, figure: %s/soak.png\n", o.out_dir.c_str(), o.out_dir.c_str());
   return report["passed"].get<bool>() ? 0 : 1;
 }
 

@@ -3,10 +3,11 @@
 add_library(gondola_soak STATIC
   analysis.cpp
   fault_plan.cpp
+  figure.cpp
   rogue.cpp
   signals.cpp
   soak_run.cpp
   two_hosts.cpp
   watch.cpp)
 gondola_target_defaults(gondola_soak)
-target_link_libraries(gondola_soak PUBLIC gondola_closed_loop gondola_process gondola_runtime_dds nlohmann_json::nlohmann_json)
+target_link_libraries(gondola_soak PUBLIC gondola_closed_loop gondola_process gondola_report gondola_runtime_dds nlohmann_json::nlohmann_json)

@@ -26,6 +26,7 @@
 #include "sim/closed_loop/scenario_file.hpp"
 #include "soak/analysis.hpp"
 #include "soak/fault_plan.hpp"
+#include "soak/figure.hpp"
 #include "soak/rogue.hpp"
 #include "soak/signals.hpp"
 #include "soak/two_hosts.hpp"
@@ -193,7 +194,7 @@ struct Run {
   }
 
   // The ground's part after a restart: every component of the process out of safe, and the scan
-  // commanded again if the process holds the observing modes. Returns what it did.
+  // commanded again. Returns what it did.
   nlohmann::json command_again(const std::string& process, pid_t old_pid) {
     nlohmann::json actions = nlohmann::json::array();
     const double until = now_s() + 40;
@@ -205,10 +206,8 @@ struct Run {
     }
     actions.push_back({{"action", "restarted"}, {"t_s", now_s() - t0}, {"pid", pid}});
     const std::string modes = component_of_type("ObservingModes");
-    bool holds_modes = false;
     for (const auto& t : spec.find_process(process)->tasks)
       for (const auto& c : t.components) {
-        holds_modes = holds_modes || c.name == modes;
         // A restarted process puts the components that have a safe state in it; they wait there.
         if (!o.registry->create(c.type, c.name)->has_safe_state()) continue;
         dds::CommandOutcome r;
@@ -221,7 +220,10 @@ struct Run {
         else if (r.status == dds::CommandOutcome::Status::timeout)
           actions.push_back({{"action", "resume " + c.name}, {"t_s", now_s() - t0}, {"outcome", "no answer: " + r.reason}});
       }
-    if (holds_modes && !scenario.commands.empty()) {
+    // The scan again after any restart, as the operator would after a process came back: a
+    // restarted ACS restarts the simulated plant at rest at the scenario's initial azimuth, the
+    // scan's left end, where the running scan was once seen stuck for 50 s (docs/soak.md).
+    if (!scenario.commands.empty()) {
       msg::ModeCommand cmd = scenario.commands.back().command;
       dds::CommandOutcome r;
       while (now_s() < until) {
@@ -413,6 +415,8 @@ nlohmann::json analyse_soak_dir(const std::string& dir, const Registry& registry
   for (const auto& h : hosts) in.launches[h] = read_json(dir + "/" + h + "/report.json");
   nlohmann::json report = analyse(in);
   for (const char* k : {"deployment", "faults_file", "scenario", "dds_domain", "duration_s"}) report[k] = log[k];
+  write_soak_figure(in, report, dir + "/soak.png");
+  report["figure"] = dir + "/soak.png";
   process::write_json(dir, "report.json", report);
   return report;
 }
