@@ -100,7 +100,7 @@ struct Context {
       for (const Line* l : timeline.of(kHeartbeatTopic, side_of(p.name), p.name.c_str())) lines.push_back(l);
     for (const SafeSignal& sig : safe_signals())
       for (const Line* l : timeline.of(sig.topic, side_of_component(sig.component))) lines.push_back(l);
-    const std::string modes_process = process_of.count("modes") ? process_of.at("modes") : "";
+    const std::string modes_process = process_of.count(kModes) ? process_of.at(kModes) : "";
     for (const Line* l : timeline.of(kModeStatusTopic, side_of(modes_process))) lines.push_back(l);
     std::stable_sort(lines.begin(), lines.end(), [](const Line* a, const Line* b) { return a->t < b->t; });
     State s;
@@ -132,7 +132,7 @@ struct Context {
   std::vector<std::array<double, 3>> score_sums() const {
     std::vector<std::array<double, 3>> out;  // t, frames, sum of squares
     double base_n = 0, base_ss = 0, last_n = 0, last_ss = 0;
-    for (const Line* l : timeline.of(kScoreTopic, side_of_component("scorer"))) {
+    for (const Line* l : timeline.of(kScoreTopic, side_of_component(kScorer))) {
       if (!l->values.contains("scored_frames")) continue;
       const double n = l->values["scored_frames"].get<double>();
       const double rms = l->values.value("rate_err_rms_dps", 0.0);

@@ -159,10 +159,16 @@ std::vector<Fault> schedule(const FaultPlan& plan, const DeploymentSpec& deploym
   }
   std::stable_sort(out.begin(), out.end(), [](const Fault& a, const Fault& b) { return a.at_s < b.at_s; });
   std::vector<DeploymentError::Problem> problems;
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const Fault& f = out[i];
+  const auto check_process = [&](const Fault& f) {
     if (!f.process.empty() && !deployment.find_process(f.process))
       problems.push_back({f.where, "process=\"" + f.process + "\" is not a process of " + deployment.file});
+  };
+  for (const Fault& f : plan.faults) check_process(f);
+  for (const FaultCycle& c : plan.cycles)
+    for (const Fault& f : c.faults) check_process(f);
+  if (!problems.empty()) throw DeploymentError(problems);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Fault& f = out[i];
     if (i > 0 && f.at_s < out[i - 1].ends_s() + plan.settle_s) {
       char text[256];
       std::snprintf(text, sizeof text,

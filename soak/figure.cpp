@@ -22,7 +22,7 @@ void write_soak_figure(const SoakInputs& in, const nlohmann::json& report, const
   std::vector<double> t, requested, measured, t_rms, rms;
   std::vector<std::array<double, 3>> sums;
   double base_n = 0, base_ss = 0, last_n = 0, last_ss = 0;
-  for (const auto& l : in.watch[side_of_component("scorer")]) {
+  for (const auto& l : in.watch[side_of_component(kScorer)]) {
     if (l.value("topic", "") != kScoreTopic || !l.contains("values")) continue;
     const auto& v = l["values"];
     const double at = l["t"].get<double>() - in.t0;

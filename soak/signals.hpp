@@ -25,6 +25,10 @@ const std::vector<SafeSignal>& safe_signals();
 inline constexpr const char* kHeartbeatTopic = "gondola/heartbeat";
 inline constexpr const char* kEventsTopic = "gondola/events";
 inline constexpr const char* kLinksTopic = "gondola/links";
+// The components of the shipped closed loop the soak reads besides the safe signals' (their
+// names in deploy/soak.xml and sim-distributed.xml), and their topics.
+inline constexpr const char* kScorer = "scorer";  // ClosedLoopScorer: the az rate error
+inline constexpr const char* kModes = "modes";    // ObservingModes: the mode
 inline constexpr const char* kScoreTopic = "scorer/score";
 inline constexpr const char* kModeStatusTopic = "modes/status";
 // A process is lost to a watcher when its heartbeats (4 Hz) stop for this long.

@@ -99,17 +99,27 @@ TEST(FaultPlan, ACycleTakesEveryFaultOncePerPassInAnOrderItsSeedRepeats) {
   EXPECT_TRUE(differs) << "another seed, another order";
 }
 
-TEST(FaultPlan, TheScheduleRefusesUnknownProcessesAndFaultsTooCloseTogether) {
+std::string schedule_problems(const std::string& xml) {
   try {
-    schedule(parse_fault_plan(R"(<faults settle_s="10">
-      <fault t_s="10" kind="stop" process="pcm" for_s="5"/>
-      <fault t_s="20" kind="kill" process="gps"/>
-    </faults>)", "p.xml"), soak_deployment(), 100);
-    FAIL() << "not refused";
+    schedule(parse_fault_plan(xml, "p.xml"), soak_deployment(), 100);
   } catch (const DeploymentError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("p.xml:3: <fault>: process=\"gps\" is not a process of"));
-    EXPECT_THAT(e.what(), HasSubstr("kill gps at 20.0 s starts 5.0 s after stop pcm 5 s (p.xml:2: <fault>) ended; the plan's settle_s is 10.0 s"));
+    return e.what();
   }
+  return "";
+}
+
+TEST(FaultPlan, TheScheduleRefusesUnknownProcessesAndFaultsTooCloseTogether) {
+  EXPECT_THAT(schedule_problems(R"(<faults><fault t_s="20" kind="kill" process="gps"/></faults>)"),
+              HasSubstr("p.xml:1: <fault>: process=\"gps\" is not a process of"));
+  EXPECT_THAT(schedule_problems(R"(<faults settle_s="10">
+      <fault t_s="10" kind="stop" process="pcm" for_s="5"/>
+      <fault t_s="20" kind="kill" process="acs"/>
+    </faults>)"),
+              HasSubstr("kill acs at 20.0 s starts 5.0 s after stop pcm 5 s (p.xml:2: <fault>) ended; the plan's settle_s is 10.0 s"));
+  // A cycle's fault naming no process of the deployment is named once, not once per pass.
+  const std::string cycle = schedule_problems(R"(<faults><cycle every_s="20">
+      <fault kind="kill" process="gps"/></cycle></faults>)");
+  EXPECT_EQ(cycle.find("gps"), cycle.rfind("gps")) << cycle;
 }
 
 TEST(FaultPlan, FaultsThatWouldNotEndWithinTheSoakAreLeftOut) {
