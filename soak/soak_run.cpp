@@ -39,8 +39,11 @@ namespace {
 namespace fs = std::filesystem;
 
 double now_s() { return static_cast<double>(monotonic_ns()) * 1e-9; }
+// Sleeps, but returns early on Ctrl-C or SIGTERM (process::stop_requested).
 void sleep_s(double s) {
-  if (s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(s));
+  const double until = now_s() + s;
+  while (!process::stop_requested() && now_s() < until)
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::min(0.05, until - now_s())));
 }
 
 // A child with its output in a log file.
@@ -328,6 +331,7 @@ nlohmann::json run_soak(const SoakOptions& o) {
                          "'; a soak needs processes on two hosts at least (the process attribute host)");
   for (std::size_t i = 0; i < host_names.size(); ++i) run.side_of_host[host_names[i]] = i == 0 ? 0 : 1;
 
+  process::install_stop_handlers();  // Ctrl-C: the launchers are stopped and the namespaces removed
   TwoHosts hosts(o.domain);
   run.hosts = &hosts;
   fs::create_directories(o.out_dir);
@@ -381,6 +385,7 @@ nlohmann::json run_soak(const SoakOptions& o) {
     run.say("%s", f.label().c_str());
     records.push_back(run.inject(f));
   }
+  if (process::stop_requested()) throw std::runtime_error("interrupted: the deployment is stopped, nothing analysed");
   run.say("faults done; the run ends at %.0f s", o.duration_s);
   for (auto& l : launchers) l->wait_for(std::max(0.0, run.t0 + o.duration_s - now_s()) + 60);
   for (auto& w : watchers) w->wait_for(15);
