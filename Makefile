@@ -22,8 +22,13 @@ demo: configure
 	@cmake --build $(BUILD_DIR) -j$(JOBS) --target gondola
 	@$(BUILD_DIR)/gondola launch deploy/sim-distributed.xml --scenario sine-scan-short --duration 60 --domain 42 --probe 10 --out $(DEMO_OUT)
 
+# After the tests, the short soak's per-fault table (tests/soak; docs/soak.md), which a passing
+# test's output would not show.
 test: build
-	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 900
+	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 900; status=$$?; \
+	  if [ -f $(BUILD_DIR)/soak-short/table.txt ]; then \
+	    echo "short soak under faults ($(BUILD_DIR)/soak-short/report.json, soak.png):"; cat $(BUILD_DIR)/soak-short/table.txt; fi; \
+	  exit $$status
 
 # The tests again under ASan+UBSan (every unit and integration test) and TSan (the threaded parts),
 # in build-asan/ and build-tsan/: scripts/test-sanitize.sh.

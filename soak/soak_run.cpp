@@ -422,6 +422,7 @@ nlohmann::json analyse_soak_dir(const std::string& dir, const Registry& registry
   for (const char* k : {"deployment", "faults_file", "scenario", "dds_domain", "duration_s"}) report[k] = log[k];
   write_soak_figure(in, report, dir + "/soak.png");
   report["figure"] = dir + "/soak.png";
+  std::ofstream(dir + "/table.txt") << summary_text(report);
   process::write_json(dir, "report.json", report);
   return report;
 }

@@ -70,7 +70,9 @@ struct HealthView {
   uint64_t lost = 0;             // latest total over every inbound endpoint of every process
   uint64_t lost_reliable = 0;    // of which on reliable topics
   uint64_t dropped = 0;          // samples the bridges' taps refused
-  int alive(double now_s, double within_s = 3.0) const;
+  // Processes heard from within within_s: heartbeats come 4 times a second, so a second without
+  // one means lost.
+  int alive(double now_s, double within_s = 1.0) const;
 };
 
 struct TopicStats {

@@ -23,3 +23,12 @@ gondola_target_defaults(deployment_fuzz)
 target_include_directories(deployment_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_options(deployment_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_libraries(deployment_fuzz PRIVATE LibXml2::LibXml2)
+
+# The soak's fault files (soak/fault_plan.cpp) with the same loader sources.
+add_executable(fault_plan_fuzz fault_plan_fuzz.cpp ${PROJECT_SOURCE_DIR}/soak/fault_plan.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/deployment.cpp ${PROJECT_SOURCE_DIR}/runtime/deployment_schema.cpp ${fuzz_xsd_cpp}
+  ${PROJECT_SOURCE_DIR}/runtime/xml_reader.cpp ${PROJECT_SOURCE_DIR}/runtime/rate.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/fixed_text.cpp)
+gondola_target_defaults(fault_plan_fuzz)
+target_link_options(fault_plan_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_libraries(fault_plan_fuzz PRIVATE LibXml2::LibXml2)

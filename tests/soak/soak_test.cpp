@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 
 TEST(Soak, TenFaultsOfEveryKindAcrossTwoHostsEachRecoveredWithinTheGates) {
   ASSERT_EQ(geteuid(), 0u) << "the soak makes network namespaces: run make test as root";
-  const fs::path out = fs::temp_directory_path() / ("gondola-soak-" + std::to_string(::getpid()));
+  // In the build tree, where `make test` prints its table after the tests (Makefile).
+  const fs::path out = fs::path(GONDOLA_BUILD_DIR) / "soak-short";
   fs::remove_all(out);
   const std::string log = out.string() + ".log";
   const std::string cmd = std::string(GONDOLA_BIN) + " soak " + GONDOLA_SOURCE_DIR + "/deploy/soak.xml --faults " +
