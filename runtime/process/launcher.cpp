@@ -54,10 +54,15 @@ double backoff_s(int n) { return std::min(8.0, 0.5 * static_cast<double>(1 << st
 
 bool failed(int status) { return !WIFEXITED(status) || WEXITSTATUS(status) != 0; }
 
+// Read once, at the first start: once the executable is replaced on disk (a rebuild during a
+// run), /proc/self/exe names "<path> (deleted)" and every restart after that failed (exit 127).
 std::string self_exe() {
-  std::error_code ec;
-  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("gondola") : p.string();
+  static const std::string path = [] {
+    std::error_code ec;
+    auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::string("gondola") : p.string();
+  }();
+  return path;
 }
 
 std::vector<std::string> child_args(const LaunchOptions& o, const ProcessSpec& p, int domain, int restart) {
