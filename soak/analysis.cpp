@@ -19,6 +19,34 @@ double scan_period_s(const closed_loop::Scenario& scenario) {
   return 60;
 }
 
+std::vector<ScoreSum> score_sums(const nlohmann::json& watch_lines, double t0) {
+  std::vector<ScoreSum> out;
+  double base_n = 0, base_ss = 0, last_n = 0, last_ss = 0;
+  for (const auto& l : watch_lines) {
+    if (l.value("topic", "") != kScoreTopic || !l.contains("values") || !l["values"].contains("scored_frames")) continue;
+    const auto& v = l["values"];
+    const double n = v["scored_frames"].get<double>();
+    const double rms = v.value("rate_err_rms_dps", 0.0);
+    const double ss = std::isfinite(rms) ? rms * rms * n : 0;
+    if (n < last_n) {
+      base_n += last_n;
+      base_ss += last_ss;
+    }
+    last_n = n;
+    last_ss = ss;
+    out.push_back({l["t"].get<double>() - t0, base_n + n, base_ss + ss});
+  }
+  return out;
+}
+
+double window_rms(const std::vector<ScoreSum>& sums, std::size_t k) {
+  std::size_t j = k;
+  while (j > 0 && sums[j - 1].t_s >= sums[k].t_s - kRateWindowS) --j;
+  const double n = sums[k].frames - sums[j].frames;
+  if (n < 240) return NAN;
+  return std::sqrt(std::max(0.0, sums[k].sum_sq - sums[j].sum_sq) / n);
+}
+
 namespace {
 
 using json = nlohmann::json;
@@ -126,27 +154,6 @@ struct Context {
     }
     return !checked_at_from && nominal(s) ? from : NAN;
   }
-
-  // Scored frames and their sum of squared errors, cumulative, from the score lines (a restarted
-  // scorer starts again from zero, so its sums are added to what came before).
-  std::vector<std::array<double, 3>> score_sums() const {
-    std::vector<std::array<double, 3>> out;  // t, frames, sum of squares
-    double base_n = 0, base_ss = 0, last_n = 0, last_ss = 0;
-    for (const Line* l : timeline.of(kScoreTopic, side_of_component(kScorer))) {
-      if (!l->values.contains("scored_frames")) continue;
-      const double n = l->values["scored_frames"].get<double>();
-      const double rms = l->values.value("rate_err_rms_dps", 0.0);
-      const double ss = std::isfinite(rms) ? rms * rms * n : 0;
-      if (n < last_n) {
-        base_n += last_n;
-        base_ss += last_ss;
-      }
-      last_n = n;
-      last_ss = ss;
-      out.push_back({l->t, base_n + n, base_ss + ss});
-    }
-    return out;
-  }
 };
 
 std::string fmt(const char* f, double x) {
@@ -162,7 +169,7 @@ json analyse(const SoakInputs& in) {
   for (const auto& p : in.spec->processes)
     for (const auto& t : p.tasks)
       for (const auto& c : t.components) cx.process_of[c.name] = p.name;
-  const auto sums = cx.score_sums();
+  const auto sums = score_sums(in.watch[cx.side_of_component(kScorer)], in.t0);
   const double bar_within_s = 2 * in.scan_period_s;
 
   json faults = json::array();
@@ -269,16 +276,12 @@ json analyse(const SoakInputs& in) {
     double under_at = NAN, under_rms = NAN;
     if (std::isfinite(rec_at))
       for (std::size_t k = 0; k < sums.size(); ++k) {
-        const double t = sums[k][0];
+        const double t = sums[k].t_s;
         if (t < rec_at + kRateWindowS) continue;
         if (t > rec_at + bar_within_s || t > next_cut) break;
         if (overlaps_other(t - kRateWindowS, t, i)) continue;
-        std::size_t j = k;
-        while (j > 0 && sums[j - 1][0] >= t - kRateWindowS) --j;
-        const double n = sums[k][1] - sums[j][1], ss = sums[k][2] - sums[j][2];
-        if (n < 240) continue;  // two seconds of scanning frames at least
-        const double rms = std::sqrt(std::max(0.0, ss) / n);
-        if (rms < kRateBarDps) {
+        const double rms = window_rms(sums, k);
+        if (rms < kRateBarDps) {  // false for NaN: too few frames
           under_at = t;
           under_rms = rms;
           break;
@@ -406,7 +409,8 @@ json analyse(const SoakInputs& in) {
                             {"rate_back_within_s", bar_within_s}, {"rss_growth_max", kRssGrowthMax}}},
                  {"failures", failures},
                  {"passed", failures.empty()}};
-  if (!sums.empty() && sums.back()[1] > 0) report["rate_err_rms_dps_whole_run"] = std::sqrt(sums.back()[2] / sums.back()[1]);
+  if (!sums.empty() && sums.back().frames > 0)
+    report["rate_err_rms_dps_whole_run"] = std::sqrt(sums.back().sum_sq / sums.back().frames);
   return report;
 }
 

@@ -7,6 +7,7 @@
 // safe state within 1 s, the error back under 0.02 deg/s RMS within two scan periods.
 #include <map>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +34,17 @@ struct SoakInputs {
   nlohmann::json rss;        // [{t_s, process, pid, rss_kib}]
   double scan_period_s = 47;
 };
+
+// The scorer's cumulative score (once a second) as running totals across its restarts (a
+// restarted scorer starts again from zero): time from the soak's start, scored frames, their sum
+// of squared errors.
+struct ScoreSum {
+  double t_s = 0, frames = 0, sum_sq = 0;
+};
+std::vector<ScoreSum> score_sums(const nlohmann::json& watch_lines, double t0);
+// The RMS over the scanning frames of the kRateWindowS before sums[k]; NaN with fewer than 240
+// (two seconds of frames).
+double window_rms(const std::vector<ScoreSum>& sums, std::size_t k);
 
 // The period of the scenario's last scan command (2 pi sqrt(A / alpha_pk) for a sine scan).
 double scan_period_s(const closed_loop::Scenario& scenario);

@@ -17,33 +17,17 @@ void write_soak_figure(const SoakInputs& in, const nlohmann::json& report, const
     return 1;
   };
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  // The score, once a second: rates, and the windowed RMS from its cumulative sums (a restarted
-  // scorer starts again from zero).
-  std::vector<double> t, requested, measured, t_rms, rms;
-  std::vector<std::array<double, 3>> sums;
-  double base_n = 0, base_ss = 0, last_n = 0, last_ss = 0;
-  for (const auto& l : in.watch[side_of_component(kScorer)]) {
-    if (l.value("topic", "") != kScoreTopic || !l.contains("values")) continue;
-    const auto& v = l["values"];
-    const double at = l["t"].get<double>() - in.t0;
-    t.push_back(at);
-    requested.push_back(v.value("rate_request_dps", nan));
-    measured.push_back(v.value("rate_measured_dps", nan));
-    const double n = v.value("scored_frames", 0.0), r = v.value("rate_err_rms_dps", 0.0);
-    const double ss = std::isfinite(r) ? r * r * n : 0;
-    if (n < last_n) {
-      base_n += last_n;
-      base_ss += last_ss;
-    }
-    last_n = n;
-    last_ss = ss;
-    sums.push_back({at, base_n + n, base_ss + ss});
-    std::size_t j = sums.size() - 1;
-    while (j > 0 && sums[j - 1][0] >= at - kRateWindowS) --j;
-    const double dn = sums.back()[1] - sums[j][1];
-    t_rms.push_back(at);
-    rms.push_back(dn >= 240 ? std::sqrt(std::max(0.0, sums.back()[2] - sums[j][2]) / dn) : nan);
+  // The score, once a second: rates, and the windowed RMS from its cumulative sums.
+  const nlohmann::json& score_side = in.watch[side_of_component(kScorer)];
+  std::vector<double> t, requested, measured, rms;
+  for (const auto& l : score_side) {
+    if (l.value("topic", "") != kScoreTopic || !l.contains("values") || !l["values"].contains("scored_frames")) continue;
+    t.push_back(l["t"].get<double>() - in.t0);
+    requested.push_back(l["values"].value("rate_request_dps", nan));
+    measured.push_back(l["values"].value("rate_measured_dps", nan));
   }
+  const auto sums = score_sums(score_side, in.t0);
+  for (std::size_t k = 0; k < sums.size(); ++k) rms.push_back(window_rms(sums, k));
   plot::Figure fig(3, 1, "Soak: " + std::to_string(report["faults"].size()) + " faults, " +
                              (report.value("passed", false) ? "every gate held" : "a gate failed"),
                    1400, 1100);
@@ -56,7 +40,7 @@ void write_soak_figure(const SoakInputs& in, const nlohmann::json& report, const
   err.title = "az rate error, RMS over the scanning frames of the last 10 s";
   err.ylabel = "deg/s";
   err.log_y = true;
-  err.line("RMS 10 s", t_rms, rms).color = plot::Color::red();
+  err.line("RMS 10 s", t, rms).color = plot::Color::red();
   err.hline(kRateBarDps, "bar 0.02");
   auto& safe = fig.axes(2);
   safe.title = "safe states shown (each on its own level)";
