@@ -1,7 +1,7 @@
 // The short soak under faults: `gondola soak deploy/soak.xml --faults deploy/faults/short.xml`,
-// 300 s of the canonical scan on real time across two hosts made of network namespaces, ten
-// faults of every kind (each process killed once and stopped once, the link cut, packets lost,
-// a rogue ground's malformed commands). Asserts the soak's gates from its report, one by one so
+// 330 s of the canonical scan on real time across two hosts made of network namespaces, ten
+// faults of every kind (each process killed once, acs and the console stopped, the link cut,
+// packets lost, a rogue ground's malformed commands). Asserts the soak's gates from its report, one by one so
 // that a failure says which: every safe state within 1 s, every recovery, the az rate error back
 // under the bar, no process ended that no fault killed, no reliable sample lost and no warning
 // outside the faults' windows, resident memory growth under 5 %. Timing is printed, not bounded
@@ -30,7 +30,7 @@ TEST(Soak, TenFaultsOfEveryKindAcrossTwoHostsEachRecoveredWithinTheGates) {
   fs::remove_all(out);
   const std::string log = out.string() + ".log";
   const std::string cmd = std::string(GONDOLA_BIN) + " soak " + GONDOLA_SOURCE_DIR + "/deploy/soak.xml --faults " +
-                          GONDOLA_SOURCE_DIR + "/deploy/faults/short.xml --duration 300 --domain 207 --out " +
+                          GONDOLA_SOURCE_DIR + "/deploy/faults/short.xml --duration 330 --domain 207 --out " +
                           out.string() + " > " + log + " 2>&1";
   const int rc = std::system(cmd.c_str());
   std::ifstream said(log);
