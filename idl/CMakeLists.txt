@@ -48,6 +48,12 @@ target_link_libraries(gondola_msgs PUBLIC fastrtps fastcdr)
 # Generated code: not ours to lint.
 target_compile_options(gondola_msgs PRIVATE -w)
 set_target_properties(gondola_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(GONDOLA_FUZZ)
+  # Under clang in C++20, Fast DDS 2.9's fastrtps/types/TypesBase.h (included by the type-object
+  # code) makes fastcdr's Endianness comparisons ambiguous; the generated code is C++11, and the
+  # message headers the components include compile either way (tests/fuzz/README.md).
+  set_target_properties(gondola_msgs PROPERTIES CXX_STANDARD 17)
+endif()
 
 # The DDS type support of every message (the glue table of runtime/dds/glue.hpp), instantiated
 # here where the types are known, so that runtime/ names none of them. It and gondola_runtime_dds

@@ -12,7 +12,7 @@ step() { echo "fuzz: $*" >&2; }
 
 CC=clang-14 CXX=clang++-14 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" \
   -DGONDOLA_FUZZ=ON -DGONDOLA_BENCHMARKS=OFF > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
-targets=(iso8601_fuzz deployment_fuzz fault_plan_fuzz)  # the others: tests/fuzz/README.md
+targets=(iso8601_fuzz deployment_fuzz fault_plan_fuzz scenario_fuzz onboard_command_fuzz)
 step "building ${targets[*]} with clang-14 ..."
 cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 
@@ -20,6 +20,8 @@ declare -A seeds=(
   [iso8601_fuzz]="$here/tests/fuzz/seeds/iso8601"
   [deployment_fuzz]="$here/deploy $here/tests/data/broken $here/tests/data/broken/wiring"
   [fault_plan_fuzz]="$here/deploy/faults"
+  [scenario_fuzz]="$here/sim/scenarios $here/tests/data/broken-scenarios"
+  [onboard_command_fuzz]=""  # its input is a byte-driven program (FuzzedDataProvider): no files to seed it
 )
 mkdir -p "$here/tests/fuzz/crashes"
 export ASAN_OPTIONS="detect_leaks=0:new_delete_type_mismatch=0"

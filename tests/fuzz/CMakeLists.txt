@@ -1,6 +1,6 @@
 # libFuzzer targets (`make fuzz`, scripts/fuzz.sh), built by clang with GONDOLA_FUZZ=ON: the
 # libraries compiled with -fsanitize=fuzzer-no-link,address,undefined, each target linked with the
-# fuzzer's main. Only decoders that do not include the IDL types can be built so (README.md).
+# fuzzer's main.
 add_executable(iso8601_fuzz iso8601_fuzz.cpp)
 gondola_target_defaults(iso8601_fuzz)
 target_link_options(iso8601_fuzz PRIVATE -fsanitize=fuzzer)
@@ -32,3 +32,23 @@ add_executable(fault_plan_fuzz fault_plan_fuzz.cpp ${PROJECT_SOURCE_DIR}/soak/fa
 gondola_target_defaults(fault_plan_fuzz)
 target_link_options(fault_plan_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_libraries(fault_plan_fuzz PRIVATE LibXml2::LibXml2)
+
+# The targets below link the components, whose ports carry the IDL types: gondola_msgs is built
+# as C++17 in this build (idl/CMakeLists.txt). They link the component libraries, not
+# gondola_components, which would bring the DDS side (runtime/dds does not compile under clang
+# with Fast DDS 2.9's headers).
+
+# Scenario files (sim/closed_loop/scenario_file.cpp) checked against deploy/sim.xml's types.
+add_executable(scenario_fuzz scenario_fuzz.cpp ${PROJECT_SOURCE_DIR}/sim/closed_loop/scenario_file.cpp
+  ${PROJECT_SOURCE_DIR}/sim/closed_loop/scenario_player.cpp ${PROJECT_SOURCE_DIR}/sim/closed_loop/closed_loop_scorer.cpp)
+gondola_target_defaults(scenario_fuzz)
+target_compile_definitions(scenario_fuzz PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_options(scenario_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_libraries(scenario_fuzz PRIVATE gondola_sim gondola_azimuth gondola_modes gondola_pivot gondola_elevation
+  gondola_hwp gondola_sky_clock)
+
+# Parameter sets and commands decoded on board (runtime/task.cpp, the components' command checks).
+add_executable(onboard_command_fuzz onboard_command_fuzz.cpp)
+gondola_target_defaults(onboard_command_fuzz)
+target_link_options(onboard_command_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_libraries(onboard_command_fuzz PRIVATE gondola_azimuth gondola_modes gondola_pivot gondola_elevation)
