@@ -31,12 +31,12 @@ test: build
 	  exit $$status
 
 # The tests again under ASan+UBSan (every unit and integration test) and TSan (the threaded parts),
-# in build-asan/ and build-tsan/: scripts/test-sanitize.sh.
+# in build-asan/ and build-tsan/, then each fuzz target for 30 s: scripts/test-sanitize.sh.
 test-sanitize: deps
 	@scripts/test-sanitize.sh $(JOBS)
 
-# libFuzzer over the input decoders (so far ISO 8601 times: tests/fuzz/README.md), clang-14 in
-# build-fuzz/, FUZZ_SECONDS each (scripts/fuzz.sh).
+# libFuzzer over the input decoders (tests/fuzz/README.md), clang-14 in build-fuzz/, FUZZ_SECONDS
+# each (scripts/fuzz.sh).
 FUZZ_SECONDS ?= 60
 fuzz: deps
 	@scripts/fuzz.sh $(FUZZ_SECONDS) $(JOBS)

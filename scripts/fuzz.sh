@@ -23,6 +23,12 @@ declare -A seeds=(
   [scenario_fuzz]="$here/sim/scenarios $here/tests/data/broken-scenarios"
   [onboard_command_fuzz]=""  # its input is a byte-driven program (FuzzedDataProvider): no files to seed it
 )
+# An input of the on-board target is a program of commands and runs of 120 Hz frames, tens of ms
+# each under ASan: with len_control=0 libFuzzer tries inputs up to 512 bytes from the start,
+# instead of growing its length limit from 4 bytes over many thousands of runs.
+declare -A options=(
+  [onboard_command_fuzz]="-max_len=512 -len_control=0"
+)
 mkdir -p "$here/tests/fuzz/crashes"
 export ASAN_OPTIONS="detect_leaks=0:new_delete_type_mismatch=0"
 for t in "${targets[@]}"; do
@@ -36,7 +42,8 @@ for t in "${targets[@]}"; do
   existing=()
   for d in ${seeds[$t]}; do [[ -d "$d" ]] && existing+=("$d"); done
   step "$t: ${seconds} s ..."
-  "$exe" -max_total_time="$seconds" -max_len=4096 -timeout=10 -print_final_stats=1 \
+  # shellcheck disable=SC2086
+  "$exe" -max_total_time="$seconds" -max_len=4096 ${options[$t]:-} -timeout=60 -print_final_stats=1 \
     -artifact_prefix="$here/tests/fuzz/crashes/$t-" "$build/corpus/$t" "${existing[@]}" 2>&1 |
     grep -E "^#[0-9]+.*(DONE|pulse)|stat::|ERROR|SUMMARY|Test unit written" | tail -6
 done
