@@ -49,8 +49,10 @@ CivilUtc parse_iso8601_utc(std::string_view text) {
   if (pos < text.size() && text[pos] == '.') {
     ++pos;
     const std::size_t first = pos;
+    // Digits past the nanosecond are read and dropped: their sum could reach a whole second
+    // (":60.9999…9Z" read as 61 s, which then formats as no valid time).
     for (; pos < text.size() && std::isdigit(static_cast<unsigned char>(text[pos])); ++pos, scale *= 0.1)
-      fraction += (text[pos] - '0') * scale;
+      if (pos - first < 9) fraction += (text[pos] - '0') * scale;
     if (pos == first) refuse(text, "no digits after the decimal point");
   }
   if (pos >= text.size() || text[pos] != 'Z') refuse(text, "the time must end in Z (UTC)");

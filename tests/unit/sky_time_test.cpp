@@ -95,6 +95,17 @@ TEST(SkyIso8601, ParsesTheFormWithFractionalSeconds) {
   EXPECT_EQ(format_iso8601_utc(parse_iso8601_utc("2015-01-02T00:00:00Z"), 0), "2015-01-02T00:00:00Z");
 }
 
+// Found by tests/fuzz/iso8601_fuzz (its input is kept in tests/fuzz/crashes/): a fraction of a
+// hundred nines summed to a whole second, so ":60.999…95Z" read as 61 s, which formats as no time.
+TEST(SkyIso8601, DigitsPastTheNanosecondAreDroppedAndNeverCarryIntoTheNextSecond) {
+  const std::string nines(100, '9');
+  const CivilUtc leap = parse_iso8601_utc("2016-12-31T23:59:60." + nines + "5Z");
+  EXPECT_LT(leap.second, 61.0);
+  EXPECT_NEAR(leap.second, 60.999999999, 1e-12);
+  EXPECT_EQ(format_iso8601_utc(leap, 9), "2016-12-31T23:59:60.999999999Z");
+  EXPECT_NEAR(parse_iso8601_utc("2015-01-02T03:04:05.1234567891234Z").second, 5.123456789, 1e-12);
+}
+
 TEST(SkyIso8601, ErrorsQuoteTheTextAndTheExpectedForm) {
   for (const char* bad : {"2015-01-02 00:00:00Z", "2015-01-02T00:00:00", "2015-13-02T00:00:00Z", "2015-1-2T0:0:0Z",
                           "2015-01-02T25:00:00Z", "2015-01-02T00:00:00.Z", "2015-01-02T00:00:00Zjunk", "yesterday"}) {
