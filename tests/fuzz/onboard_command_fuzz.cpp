@@ -180,6 +180,14 @@ void answered_once(QueuedInput<msg::CommandAck>& acks, uint32_t id) {
   CHECK(!acks.pop(a));
 }
 
+// A command written to its component's queue, one frame, and its one answer.
+template <class T>
+void send(FlightComputer& fc, Output<T>& queue, const T& command, QueuedInput<msg::CommandAck>& acks) {
+  queue.write(command);
+  fc.step();
+  answered_once(acks, command.command_id());
+}
+
 void parameter_set(FuzzedDataProvider& in, FlightComputer& fc, uint32_t id) {
   static const std::vector<std::string> components{"modes", "az", "pivot", "el", "sky", ""};
   msg::ParameterSet set;
@@ -243,9 +251,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         c.el_step_deg(any_double(in));
         c.el_step_every(in.ConsumeIntegral<uint32_t>());
         c.el_step_count(in.ConsumeIntegral<uint32_t>());
-        fc.mode_command.write(c);
-        fc.step();
-        answered_once(fc.mode_acks, id++);
+        send(fc, fc.mode_command, c, fc.mode_acks);
+        ++id;
         break;
       }
       case 2: {
@@ -254,9 +261,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         c.command_id(id);
         c.mode(in.ConsumeIntegral<uint8_t>());
         c.confirm(in.ConsumeBool());
-        fc.pivot_command_in.write(c);
-        fc.step();
-        answered_once(fc.pivot_acks, id++);
+        send(fc, fc.pivot_command_in, c, fc.pivot_acks);
+        ++id;
         break;
       }
       case 3: {
@@ -264,9 +270,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         msg::ElevationCommand c;
         c.command_id(id);
         c.action(in.ConsumeIntegral<uint8_t>());
-        fc.el_command.write(c);
-        fc.step();
-        answered_once(fc.el_acks, id++);
+        send(fc, fc.el_command, c, fc.el_acks);
+        ++id;
         break;
       }
       default:

@@ -60,20 +60,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   for (const auto& d : s.delays)
     if (d.to.component.empty() || d.to.port.empty() || !(d.latency_ms >= 0) || !(d.jitter_ms >= 0)) __builtin_trap();
 
-  for (const auto& check : {+[](const closed_loop::Scenario& sc, const DeploymentSpec& dep) {
-                              closed_loop::check_scenario(sc, dep, component_registry());
-                            },
-                            +[](const closed_loop::Scenario& sc, const DeploymentSpec&) {
-                              closed_loop::check_scenario_for_real_time(sc);
-                            },
-                            +[](const closed_loop::Scenario& sc, const DeploymentSpec& dep) {
-                              closed_loop::check_scenario_for_lockstep(sc, dep);
-                            }}) {
+  const auto accepted_or_refused = [](const auto& check) {
     try {
-      check(s, deployment);
+      check();
     } catch (const DeploymentError& e) {
       refused(e);
     }
-  }
+  };
+  accepted_or_refused([&] { closed_loop::check_scenario(s, deployment, component_registry()); });
+  accepted_or_refused([&] { closed_loop::check_scenario_for_real_time(s); });
+  accepted_or_refused([&] { closed_loop::check_scenario_for_lockstep(s, deployment); });
   return 0;
 }
