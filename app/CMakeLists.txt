@@ -13,6 +13,7 @@ add_library(gondola_app STATIC
   cmd_security.cpp
   cmd_sky.cpp
   cmd_soak.cpp
+  cmd_sweep.cpp
   cmd_topic.cpp
   commands.cpp
   preview_elevation.cpp

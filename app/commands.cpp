@@ -204,6 +204,20 @@ const std::vector<Command>& commands() {
        "  --duration S  wall seconds (default 300)\n"
        "  --domain N    DDS domain (default 218); the namespaces are named after it",
        cmd_soak},
+      {"sweep", "a scenario on simulated time for every combination of parameter values: table and figure",
+       "usage: gondola sweep SCENARIO --param COMPONENT.PARAMETER=V1,V2,... [--param ...] [--deployment FILE]\n"
+       "                     [--duration S] [--jobs N] [--out DIR]\n"
+       "  runs SCENARIO (a name of sim/scenarios/ or a file) once per combination of the values (each\n"
+       "  --param an axis; e.g. plant.gondola_inertia_kgm2=3000,5000,7000), each case its own\n"
+       "  `gondola run` process, --jobs at a time (default: one per CPU). Every case is checked before\n"
+       "  the first runs. Writes DIR/case-NN/ (scenario.xml, report.json, figures, run.log) and\n"
+       "  DIR/sweep.md, .csv, .json: per case the az rate error (scored scan frames and whole scan\n"
+       "  periods), the pointing solution's error against truth (az RMS and max, el RMS), the yaw gyro\n"
+       "  bias estimated and true, and which bar (0.02 deg/s, 1 arcmin) it misses; DIR/sweep.png plots\n"
+       "  both errors per case. Exit status 1 if a case did not run to its end.\n"
+       "  --deployment FILE  default deploy/sim.xml; --out DIR default sweep-out; --duration S overrides\n"
+       "  the scenario's. docs/pointing.md.",
+       cmd_sweep},
       {"preview", "operator previews: `gondola preview scan|elevation --out DIR`",
        "usage: gondola preview scan|elevation [options]\n"
        "  elevation [--from DEG] [--to DEG] [--step DEG] --out DIR\n"

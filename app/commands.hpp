@@ -22,7 +22,8 @@ int cmd_describe(const std::vector<std::string>& args);
 int cmd_launch(const std::vector<std::string>& args);
 int cmd_sky(const std::vector<std::string>& args);
 int cmd_coverage(const std::vector<std::string>& args);
-int cmd_soak(const std::vector<std::string>& args);  // app/cmd_soak.cpp: the fault-injection soak
+int cmd_soak(const std::vector<std::string>& args);
+int cmd_sweep(const std::vector<std::string>& args);  // app/cmd_sweep.cpp: a parameter sweep of a scenario  // app/cmd_soak.cpp: the fault-injection soak
 // Ground tools on a running deployment over DDS (runtime/dds/tools.hpp).
 int cmd_topic(const std::vector<std::string>& args);  // app/cmd_topic.cpp: list | echo | hz
 int cmd_cmd(const std::vector<std::string>& args);    // app/cmd_cmd.cpp: mode | pivot-mode

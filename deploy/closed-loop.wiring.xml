@@ -20,8 +20,14 @@
   <connect from="az.telemetry" to="pivot.az_loop" stale_ms="100" latency_ticks="1"/>
   <connect from="modes.az_rate_request" to="pivot.rate_request"/>
   <connect from="pivot.pivot_command" to="plant.pivot_command" stale_ms="100" latency_ticks="1"/>
+  <!-- pointing solution from the sensors (docs/pointing.md); the modes steer on it, never on the
+       plant's truth (plant.pointing), which only an ideal-knowledge deployment may connect -->
+  <connect from="plant.gyro_angles" to="pointing.gyro" stale_ms="100" latency_ticks="1"/>
+  <connect from="plant.star_camera_0" to="pointing.star_camera_0" latency_ticks="1"/>
+  <connect from="plant.star_camera_1" to="pointing.star_camera_1" latency_ticks="1"/>
+  <connect from="plant.encoders" to="pointing.encoders" stale_ms="100" latency_ticks="1"/>
   <!-- observing modes -->
-  <connect from="plant.pointing" to="modes.pointing" latency_ticks="1"/>
+  <connect from="pointing.solution" to="modes.pointing"/>
   <connect from="sky.sky" to="modes.sky"/>
   <connect from="scenario.mode_command" to="modes.command"/>
   <connect from="modes.ack" to="scenario.mode_ack"/>
@@ -38,11 +44,13 @@
   <connect from="modes.status" to="scorer.mode_status" latency_ticks="1"/>
   <connect from="modes.el_request" to="scorer.el_request" latency_ticks="1"/>
   <connect from="el.status" to="scorer.el_status" latency_ticks="1"/>
+  <connect from="pointing.solution" to="scorer.pointing" latency_ticks="1"/>
 
   <!-- telemetry for the ground (decimated) -->
   <telemetry port="az.telemetry" rate_hz="10"/>
   <telemetry port="pivot.telemetry" rate_hz="10"/>
   <telemetry port="el.status" rate_hz="5"/>
   <telemetry port="modes.status" rate_hz="5"/>
+  <telemetry port="pointing.solution" rate_hz="10"/>
   <telemetry port="plant.truth" rate_hz="10"/>
 </wiring>

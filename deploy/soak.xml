@@ -18,6 +18,7 @@
     <task name="frame" rate_hz="120" priority="60">
       <component name="sky" type="SkyClock"/>
       <component name="scenario" type="ScenarioPlayer"/>
+      <component name="pointing" type="PointingEstimator"/>
       <component name="modes" type="ObservingModes"/>
       <component name="hwp" type="HalfWavePlate"/>
       <component name="pivot" type="PivotLoop"/>

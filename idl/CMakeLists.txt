@@ -1,5 +1,5 @@
 # Message types: fastddsgen turns every .idl here into C++ in the build tree (one call, one JVM start).
-set(GONDOLA_IDL_FILES header azimuth pivot elevation modes sky system sim closed_loop hwp bench)
+set(GONDOLA_IDL_FILES header azimuth pivot elevation modes pointing sky system sim closed_loop hwp bench)
 # For other vendors' code generators too (tests/interop), in this order (header first).
 set_property(GLOBAL PROPERTY GONDOLA_IDL_FILES ${GONDOLA_IDL_FILES})
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gondola/msg)

@@ -109,6 +109,11 @@ void check_connections(const DeploymentSpec& spec, const Instances& instances, P
                                        c.to.str() + " takes " + to->type_name()});
       continue;
     }
+    if (output->truth() && !to->owner().simulation_side() && !spec.ideal_knowledge)
+      problems.push_back({c.where, c.from.str() + " is the simulation's truth, which no sensor on board measures; " +
+                                       c.to.component + " is flight software and must act on what the sensors say: "
+                                       "connect it to the pointing solution (pointing.solution), or declare the "
+                                       "deployment a test with perfect knowledge (<deployment ideal_knowledge=\"true\">)"});
     if (c.stale_ms && input->kind() != InputKind::Sampled)
       problems.push_back({c.where, "stale_ms applies to sampled inputs; " + c.to.str() + " is a command queue"});
     if (c.latency_ticks > 0) {

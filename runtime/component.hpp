@@ -68,6 +68,9 @@ class Component {
   // Whether the component has a safe state to hold (a safe sample on some output, or its own
   // write_safe_outputs): what a restarted process starts in until the ground resumes it.
   virtual bool has_safe_state() const;
+  // Part of the simulation harness (the plant, the scorer), not flight software: it may read the
+  // plant's truth outputs (OutputBase::truth) in any deployment.
+  virtual bool simulation_side() const { return false; }
 
   // Between steps: one parameter change with the component's cross-check. Allocation-free.
   // The text form is what deployments and commands carry ("true", "alpha_req", "0.5"); the

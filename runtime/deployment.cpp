@@ -200,6 +200,7 @@ DeploymentSpec parse_deployment(const std::string& xml_text, const std::string& 
   d.name = attribute_or(p, root, "name");
   d.domain = static_cast<int>(whole_or(p, root, "domain", 0));
   if (auto q = p.attr(root, "qos")) d.qos_file = relative_to(file_name, *q).string();
+  if (auto k = p.attr(root, "ideal_knowledge")) d.ideal_knowledge = *k == "true" || *k == "1";
   if (auto s = p.attr(root, "security")) d.security_dir = relative_to(file_name, *s).string();
   for (xmlNode* ch = root->children; ch; ch = ch->next) {
     if (is_element(ch, "process")) {

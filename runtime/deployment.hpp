@@ -93,6 +93,8 @@ struct DeploymentSpec {
   std::string name;
   int domain = 0;
   std::string qos_file;  // resolved relative to the deployment file; empty = none
+  // A test of the control laws with perfect knowledge: flight components may read the plant's truth.
+  bool ideal_knowledge = false;
   std::string security_dir;  // DDS Security (gondola security init), resolved likewise; empty = off
   std::vector<ProcessSpec> processes;
   std::vector<ConnectionSpec> connections;

@@ -115,6 +115,10 @@ class OutputBase : public PortBase {
  public:
   OutputBase(Component& owner, std::string name, const std::string& type_name, Delivery delivery);
   Delivery delivery() const { return delivery_; }
+  // The simulation's truth (the plant's true state, which no sensor measures): flight components
+  // may not read it, except in a deployment declared an ideal-knowledge test (runtime/assembly.cpp).
+  bool truth() const { return truth_; }
+  void mark_truth() { truth_ = true; }
   // Connects to an input of the same message type (checked by the caller by type name).
   virtual void connect(InputBase& input, Link link) = 0;
   uint64_t writes() const { return seq_; }
@@ -128,6 +132,7 @@ class OutputBase : public PortBase {
 
  private:
   Delivery delivery_;
+  bool truth_ = false;
 };
 
 template <Message T>

@@ -21,6 +21,8 @@ double dac_volts(int16_t counts) { return static_cast<double>(counts) / kDacFull
 
 GondolaPlant::GondolaPlant(std::string name) : Component(std::move(name)) {
   declare_parameters();
+  pointing.mark_truth();
+  truth.mark_truth();
   ev_rw_stale_ = events().declare("rw_command_stale", Severity::warning);
   ev_pivot_stale_ = events().declare("pivot_command_stale", Severity::warning);
   ev_el_stale_ = events().declare("el_command_stale", Severity::warning);
@@ -37,6 +39,7 @@ GondolaPlant::~GondolaPlant() = default;
 void GondolaPlant::on_parameters_changed() {
   model_.constants = constants_from(s_);
   gyro_model_.configure(gyro_config());
+  for (int camera = 0; camera < 2; ++camera) star_cameras_[camera].configure(star_camera_config(camera));
   port_angle_ = starboard_angle_ = ActuatorAngle{};  // the geometry may have changed
   note(Discontinuity::state);  // the right-hand side changed, the contact functions may have
 }
@@ -51,6 +54,7 @@ void GondolaPlant::on_start() {
   integrator_ = s_.integrator == PlantIntegratorKind::reference ? make_reference_integrator(model_, s_.reference_rtol)
                                                                 : make_fast_integrator(model_, s_.fast_substeps);
   gyro_model_.configure(gyro_config());
+  for (int camera = 0; camera < 2; ++camera) star_cameras_[camera].configure(star_camera_config(camera));
   wind_rng_.reseed(static_cast<uint64_t>(s_.wind_seed));
   const ElevationGeometry& geometry = model_.constants.el.geometry;
   y_ = StateVector{};
@@ -142,6 +146,7 @@ void GondolaPlant::begin(const Tick& tick) {
   model_.settle_contact(y_.data());
   last_tick_ns_ = tick.time_ns;
   gyro_model_.start(tick.time_ns, y_[kAzimuth], y_[kGondolaRate]);
+  for (auto& camera : star_cameras_) camera.start(tick.time_ns);
   note(Discontinuity::state);
   begun_ = true;
 }
@@ -266,9 +271,10 @@ void GondolaPlant::write_outputs(const Tick& tick) {
   gyro_msg_.roll_rate_dps(g.roll_dps);
   gyro_msg_.valid(true);
   gyro.write(gyro_msg_);
+  update_star_cameras(tick);
 
   if (tick.time_ns >= readout_due_ns(readout_index_)) {
-    write_readouts();
+    write_readouts(tick);
     while (readout_due_ns(readout_index_) <= tick.time_ns) ++readout_index_;
   }
   if (ticks_ % static_cast<uint64_t>(s_.truth_every_ticks) == 0) write_truth();
@@ -284,7 +290,38 @@ void GondolaPlant::write_outputs(const Tick& tick) {
   el_backdrive_ticks_ += forces_.port.backdriving || forces_.starboard.backdriving;
 }
 
-void GondolaPlant::write_readouts() {
+void GondolaPlant::update_star_cameras(const Tick& tick) {
+  double az_deg = std::fmod(y_[kAzimuth] * kDegPerRad, 360.0);
+  if (az_deg < 0.0) az_deg += 360.0;
+  for (int camera = 0; camera < 2; ++camera) {
+    StarCameraModel& model = star_cameras_[camera];
+    if (!model.due(tick.time_ns)) continue;
+    const double el_deg = 0.5 * (angle_of(port_angle_, y_[kPortLength]).deg +
+                                 angle_of(starboard_angle_, y_[kStarboardLength]).deg);
+    if (!model.update(tick.time_ns, az_deg, el_deg, y_[kGondolaRate] * kDegPerRad)) continue;
+    const StarCameraReading& r = model.reading();
+    star_camera_msg_.camera(static_cast<uint8_t>(camera));
+    star_camera_msg_.az_deg(r.az_deg);
+    star_camera_msg_.el_deg(r.el_deg);
+    star_camera_msg_.sigma_arcsec(model.config().sigma_arcsec);
+    star_camera_msg_.latency_s(model.config().latency_s);
+    star_camera_msg_.exposures(r.exposures);
+    star_camera_msg_.valid(r.valid);
+    (camera == 0 ? star_camera_0 : star_camera_1).write(star_camera_msg_);
+  }
+}
+
+void GondolaPlant::write_readouts(const Tick& tick) {
+  const GyroOutput& g = gyro_model_.output();
+  gyro_angles_msg_.yaw_angle_deg(g.yaw_angle_deg);
+  gyro_angles_msg_.pitch_angle_deg(g.pitch_angle_deg);
+  gyro_angles_msg_.roll_angle_deg(g.roll_angle_deg);
+  gyro_angles_msg_.integrated_s(g.integrated_s);
+  gyro_angles_msg_.sample_age_s(static_cast<double>(tick.time_ns - gyro_model_.last_sample_ns()) * 1e-9);
+  gyro_angles_msg_.samples(g.samples);
+  gyro_angles_msg_.valid(true);
+  gyro_angles.write(gyro_angles_msg_);
+
   rw_state_msg_.speed_dps(y_[kWheelSpeed] * kDegPerRad);
   rw_state_msg_.current_a(forces_.wheel.current_a);
   rw_state.write(rw_state_msg_);
@@ -318,6 +355,7 @@ void GondolaPlant::write_readouts() {
 void GondolaPlant::write_truth() {
   const PlantForces& f = forces_;
   msg::PlantTruth& t = truth_msg_;
+  t.time_s(t_s_);
   double az_deg = std::fmod(y_[kAzimuth] * kDegPerRad, 360.0);
   if (az_deg < 0.0) az_deg += 360.0;
   t.az_deg(az_deg);
@@ -365,6 +403,7 @@ void GondolaPlant::write_truth() {
 
   t.gyro_true_yaw_rate_dps(y_[kGondolaRate] * kDegPerRad + gyro_model_.earth_yaw_dps());
   t.gyro_new_sample(gyro_new_sample_);
+  t.gyro_bias_yaw_dph(gyro_model_.output().bias_yaw_dph);
 
   t.angular_momentum_nms(model_.angular_momentum_nms(y_.data()));
   t.energy_j(model_.energy_j(y_.data()));

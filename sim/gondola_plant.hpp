@@ -7,6 +7,7 @@
 #include <gondola/msg/elevation.h>
 #include <gondola/msg/modes.h>
 #include <gondola/msg/pivot.h>
+#include <gondola/msg/pointing.h>
 #include <gondola/msg/sim.h>
 
 #include <memory>
@@ -17,6 +18,7 @@
 #include "sim/plant_integrator.hpp"
 #include "sim/plant_model.hpp"
 #include "sim/rng.hpp"
+#include "sim/star_camera_model.hpp"
 
 namespace gondola::sim {
 
@@ -37,9 +39,17 @@ class GondolaPlant final : public Component {
   Output<msg::RwState> rw_state{*this, "rw_state"};
   Output<msg::PivotState> pivot_state{*this, "pivot_state"};
   Output<msg::ElevationEncoders> encoders{*this, "encoders"};
-  // The true az/el and rates: the simulation's stand-in for the pointing solution.
+  // The gyros integrated (at readout_rate_hz) and the two star cameras' solutions (when each
+  // delivers one): what the pointing solution (components/pointing/) builds on.
+  Output<msg::GyroAngles> gyro_angles{*this, "gyro_angles"};
+  Output<msg::StarCameraSolution> star_camera_0{*this, "star_camera_0"};
+  Output<msg::StarCameraSolution> star_camera_1{*this, "star_camera_1"};
+  // The true az/el and rates, and the whole true state: truth outputs, which a flight component
+  // may read only in a deployment declared ideal_knowledge (runtime/assembly.cpp checks).
   Output<msg::PointingSolution> pointing{*this, "pointing"};
   Output<msg::PlantTruth> truth{*this, "truth"};
+
+  bool simulation_side() const override { return true; }
 
   void report(MetricSink& sink) const override;
 
@@ -73,7 +83,10 @@ class GondolaPlant final : public Component {
     double balloon_rate_dps, wind_torque_nm, wind_torque_rms_nm, wind_time_constant_s;
     double az_initial_deg, az_rate_initial_dps, rw_speed_initial_dps, pivot_twist_initial_deg, el_initial_deg;
     double gyro_rate_hz, gyro_arw_deg_per_rt_h, gyro_bias_yaw_dph, gyro_bias_pitch_dph, gyro_bias_roll_dph;
-    double gyro_quantum_dps, earth_rate_dph, latitude_deg;
+    double gyro_quantum_dps, gyro_bias_walk_dph_per_rt_h, earth_rate_dph, latitude_deg;
+    bool star_camera_enabled[2];
+    double star_camera_rate_hz, star_camera_latency_s, star_camera_sigma_arcsec, star_camera_max_rate_dps;
+    int64_t star_camera_seed;
     double el_anchor_mm, el_rocker_mm, el_phase_deg, el_retracted_mm, el_stroke_mm;
     double el_pulses_per_rev, el_gear_ratio, el_screw_rev_per_inch, el_max_pulse_hz;
     double el_unbalance_nm, el_static_friction_n, el_backdrive_damping_n_per_mm_s;
@@ -83,6 +96,8 @@ class GondolaPlant final : public Component {
   void declare_parameters();
   PlantConstants constants_from(const Settings& s) const;
   GyroConfig gyro_config() const;
+  StarCameraConfig star_camera_config(int camera) const;
+  void update_star_cameras(const Tick& tick);
 
   void begin(const Tick& tick);
   HeldInputs hold_inputs(const Tick& tick);
@@ -91,7 +106,7 @@ class GondolaPlant final : public Component {
   void note(Discontinuity what);
   void advance(const Tick& tick);
   void write_outputs(const Tick& tick);
-  void write_readouts();
+  void write_readouts(const Tick& tick);
   void write_truth();
   // One actuator's elevation and dl/dtheta from its length: an acos and a sin/cos each, done again
   // only when the length moved (on most ticks it has not: the steppers run a few frames per step).
@@ -108,6 +123,7 @@ class GondolaPlant final : public Component {
   PlantModel model_;
   std::unique_ptr<PlantIntegrator> integrator_;
   GyroModel gyro_model_;
+  StarCameraModel star_cameras_[2];
   Random wind_rng_;
 
   StateVector y_{};
@@ -137,6 +153,8 @@ class GondolaPlant final : public Component {
   msg::RwState rw_state_msg_;
   msg::PivotState pivot_state_msg_;
   msg::ElevationEncoders encoders_msg_;
+  msg::GyroAngles gyro_angles_msg_;
+  msg::StarCameraSolution star_camera_msg_;
   msg::PointingSolution pointing_msg_;
   msg::PlantTruth truth_msg_;
 };

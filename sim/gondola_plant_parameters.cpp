@@ -131,6 +131,11 @@ void GondolaPlant::declare_parameters() {
                                .default_value = 1, .description = "roll gyro bias (estimate)"});
   param(s.gyro_quantum_dps, {.name = "gyro_quantum_dps", .unit = "deg/s", .min = 0, .max = 1, .default_value = 1e-4,
                              .commandable = C::no, .description = "gyro output resolution, 0 = none (estimate)"});
+  param(s.gyro_bias_walk_dph_per_rt_h,
+        {.name = "gyro_bias_walk_dph_per_rt_h", .unit = "deg/h/sqrt(h)", .min = 0, .max = 100, .default_value = 0.05,
+         .commandable = C::no,
+         .description = "bias instability of each gyro as a random walk: its bias's spread after an hour (estimate "
+                        "for a navigation-grade fibre-optic gyro)"});
   param(s.gyro_seed, {.name = "gyro_seed", .unit = "", .min = 0, .max = kSeedMax, .default_value = 1,
                       .commandable = C::no, .description = "seed of the gyro noise"});
   param(s.earth_rate_dph, {.name = "earth_rate_dph", .unit = "deg/h", .min = 0, .max = 20, .default_value = 15.04,
@@ -178,6 +183,28 @@ void GondolaPlant::declare_parameters() {
                              .commandable = C::no, .description = "elevation at encoder count 0"});
 
   // Outputs.
+  // Star cameras (estimates: docs/pointing.md).
+  for (int camera = 0; camera < 2; ++camera)
+    param(s.star_camera_enabled[camera],
+          {.name = camera == 0 ? "star_camera_0_enabled" : "star_camera_1_enabled", .default_value = true,
+           .description = "the star camera takes images and solves them (false: a failed camera, no solution)"});
+  param(s.star_camera_rate_hz, {.name = "star_camera_rate_hz", .unit = "Hz", .min = 0.01, .max = 100, .default_value = 1,
+                                .commandable = C::no,
+                                .description = "exposures per second of each star camera; the two are half a "
+                                               "period apart (estimate)"});
+  param(s.star_camera_latency_s, {.name = "star_camera_latency_s", .unit = "s", .min = 0, .max = 5,
+                                  .default_value = 0.1, .commandable = C::no,
+                                  .description = "from the middle of an exposure to its solution (estimate)"});
+  param(s.star_camera_sigma_arcsec, {.name = "star_camera_sigma_arcsec", .unit = "arcsec", .min = 0, .max = 3600,
+                                     .default_value = 5, .commandable = C::no,
+                                     .description = "1-sigma of a solution, each axis on the sky (estimate)"});
+  param(s.star_camera_max_rate_dps, {.name = "star_camera_max_rate_dps", .unit = "deg/s", .min = 0, .max = 30,
+                                     .default_value = 1, .commandable = C::no,
+                                     .description = "fastest turn at which the stars do not smear too much to "
+                                                    "solve (estimate; the scan gives solutions near its turn-arounds)"});
+  param(s.star_camera_seed, {.name = "star_camera_seed", .unit = "", .min = 0, .max = kSeedMax, .default_value = 3,
+                             .commandable = C::no, .description = "seed of the star cameras' noise"});
+
   param(s.readout_rate_hz, {.name = "readout_rate_hz", .unit = "Hz", .min = 1, .max = 13000, .default_value = 120,
                             .commandable = C::no, .description = "rate of rw_state, pivot_state, encoders, pointing"});
   param(s.truth_every_ticks, {.name = "truth_every_ticks", .unit = "ticks", .min = 1, .max = 1000000,
@@ -222,10 +249,23 @@ GyroConfig GondolaPlant::gyro_config() const {
   g.bias_pitch_dph = s_.gyro_bias_pitch_dph;
   g.bias_roll_dph = s_.gyro_bias_roll_dph;
   g.quantum_dps = s_.gyro_quantum_dps;
+  g.bias_walk_dph_per_rt_h = s_.gyro_bias_walk_dph_per_rt_h;
   g.earth_rate_dph = s_.earth_rate_dph;
   g.latitude_deg = s_.latitude_deg;
   g.seed = static_cast<uint64_t>(s_.gyro_seed);
   return g;
+}
+
+StarCameraConfig GondolaPlant::star_camera_config(int camera) const {
+  StarCameraConfig c;
+  c.enabled = s_.star_camera_enabled[camera];
+  c.rate_hz = s_.star_camera_rate_hz;
+  c.phase_s = camera * 0.5 / s_.star_camera_rate_hz;
+  c.latency_s = s_.star_camera_latency_s;
+  c.sigma_arcsec = s_.star_camera_sigma_arcsec;
+  c.max_rate_dps = s_.star_camera_max_rate_dps;
+  c.seed = static_cast<uint64_t>(s_.star_camera_seed) * 2 + static_cast<uint64_t>(camera);
+  return c;
 }
 
 bool GondolaPlant::check_parameters(Reason& reason) const {

@@ -227,14 +227,24 @@ struct Run {
     // restarted ACS restarts the simulated plant at rest at the scenario's initial azimuth, the
     // scan's left end, where the running scan was once seen stuck for 50 s (docs/soak.md).
     if (!scenario.commands.empty()) {
+      // A restarted flight computer has no pointing solution until its first star camera fix
+      // (the gondola at rest: within a second or two); the modes refuse a scan until then, and
+      // the ground tries again, as an operator would on that reason (and on no other).
       msg::ModeCommand cmd = scenario.commands.back().command;
       dds::CommandOutcome r;
+      int waited_for_pointing = 0;
       while (now_s() < until) {
         r = ground->send(modes, "command", cmd, 2.0);
-        if (r.status != dds::CommandOutcome::Status::timeout) break;
+        if (r.status == dds::CommandOutcome::Status::timeout) continue;
+        if (r.status == dds::CommandOutcome::Status::accepted || r.reason.find("pointing solution") == std::string::npos)
+          break;
+        ++waited_for_pointing;
+        sleep_s(0.5);
       }
-      actions.push_back({{"action", "command the scan again"}, {"t_s", now_s() - t0},
-                         {"outcome", r.status == dds::CommandOutcome::Status::accepted ? "accepted" : "refused: " + r.reason}});
+      nlohmann::json action = {{"action", "command the scan again"}, {"t_s", now_s() - t0},
+                               {"outcome", r.status == dds::CommandOutcome::Status::accepted ? "accepted" : "refused: " + r.reason}};
+      if (waited_for_pointing > 0) action["refused_for_no_pointing_solution"] = waited_for_pointing;
+      actions.push_back(action);
     }
     return actions;
   }

@@ -276,6 +276,31 @@ std::vector<std::string> draw_figures(const ClosedLoopScorer& scorer, const nloh
     fig.save_png(path);
     written.push_back(path);
   }
+  // 5. The pointing solution against truth: its az error with its own 3-sigma, and the yaw gyro
+  //    bias it estimates against the plant's (docs/pointing.md).
+  if (std::any_of(tr.begin(), tr.end(), [](const TraceFrame& f) { return std::isfinite(f.pointing_az_err_arcmin); })) {
+    plot::Figure fig(2, 1, "Pointing solution (gyros + star cameras) against truth", 1400, 800);
+    auto& top = fig.axes(0);
+    top.ylabel = "az error [arcmin]";
+    top.line("solution - truth", t, column(tr, [](const TraceFrame& f) { return f.pointing_az_err_arcmin; }))
+        .color = plot::Color::red();
+    top.line("+3 sigma (its own)", t, column(tr, [](const TraceFrame& f) { return 3 * f.pointing_az_sigma_arcmin; }))
+        .color = plot::Color::gray();
+    top.line("-3 sigma", t, column(tr, [](const TraceFrame& f) { return -3 * f.pointing_az_sigma_arcmin; }))
+        .color = plot::Color::gray();
+    top.hline(1.0, "1 arcmin", plot::Color::black());
+    top.hline(-1.0, "", plot::Color::black());
+    auto& bottom = fig.axes(1);
+    bottom.xlabel = "time [s]";
+    bottom.ylabel = "yaw gyro bias [deg/h]";
+    bottom.line("estimated", t, column(tr, [](const TraceFrame& f) { return f.bias_estimate_dph; })).color =
+        plot::Color::blue();
+    bottom.line("true", t, column(tr, [](const TraceFrame& f) { return f.bias_true_dph; })).color =
+        plot::Color::black();
+    const std::string path = (fs::path(dir) / "pointing.png").string();
+    fig.save_png(path);
+    written.push_back(path);
+  }
   return written;
 }
 
@@ -292,12 +317,23 @@ void add_closed_loop_report(const Assembly& assembly, nlohmann::json& report, co
                   {"rate_err_rms_true_dps", metric("rate_err_rms_true_dps")},
                   {"gyro_noise_rms_dps", metric("gyro_noise_rms_dps")},
                   {"rate_err_rms_between_turns_dps", metric("rate_err_rms_between_turns_dps")},
+                  {"rate_err_rms_whole_periods_dps", metric("rate_err_rms_whole_periods_dps")},
                   {"scoring_from_s", metric("scoring_from_s")},
                   {"scored_frames", metric("scored_frames")},
                   {"interrupted_frames", metric("interrupted_frames")},
                   {"irregular_frames", metric("irregular_frames")},
                   {"peak_rate_dps", metric("peak_rate_dps")},
                   {"period_s", number_or_null(scan_period_s(scorer->half_scan_times_s()))}};
+  if (metric("pointing_compared") != nlohmann::json(nullptr) && metric("pointing_compared").get<double>() > 0)
+    report["pointing"] = {{"compared", metric("pointing_compared")},
+                          {"az_err_rms_arcmin", metric("pointing_az_err_rms_arcmin")},
+                          {"az_err_max_arcmin", metric("pointing_az_err_max_arcmin")},
+                          {"el_err_rms_arcmin", metric("pointing_el_err_rms_arcmin")},
+                          {"el_err_max_arcmin", metric("pointing_el_err_max_arcmin")},
+                          {"az_err_in_sigmas_rms", metric("pointing_az_err_in_sigmas_rms")},
+                          {"az_within_3_sigma", metric("pointing_az_within_3_sigma")},
+                          {"gyro_bias_yaw_estimate_dph", metric("gyro_bias_yaw_estimate_dph")},
+                          {"gyro_bias_yaw_true_dph", metric("gyro_bias_yaw_true_dph")}};
   report["rw"] = {{"speed_max_abs_dps", metric("rw_speed_max_abs_dps")},
                   {"stop_oscillation", stop_oscillation(assembly, *scorer)}};
   report["el"] = elevation(*scorer);

@@ -36,6 +36,10 @@ ClosedLoopScorer::ClosedLoopScorer(std::string name) : Component(std::move(name)
                                 .default_value = 0.1, .commandable = Commandable::no,
                                 .description = "an elevation slew ends when within this of the request (slew-rate "
                                                "measurement)"});
+  param(pointing_warmup_s_, {.name = "pointing_warmup_s", .unit = "s", .min = 0, .max = 86400, .default_value = 30,
+                             .commandable = Commandable::no,
+                             .description = "the pointing solution is scored from this long after its first valid "
+                                            "solution (its bias estimate settling)"});
 }
 
 void ClosedLoopScorer::on_start() {
@@ -45,6 +49,29 @@ void ClosedLoopScorer::on_start() {
   stop_rate_.reserve(stop_t_.capacity());
   half_scan_times_.reserve(static_cast<std::size_t>(max_trace_s_) + 64);
   steps_.reserve(4096);
+  pointing_score_.start(4096);  // 0.3 s of truth at 13 kHz: solutions arrive a frame or a DDS hop late
+  first_valid_solution_s_ = -1.0;
+  pointing_err_known_ = false;
+}
+
+void ClosedLoopScorer::track_pointing(const Tick& tick) {
+  if (truth.updated()) {
+    pointing_score_.add_truth(truth->time_s(), truth->az_unwrapped_deg(), truth->el_deg());
+    bias_true_dph_ = truth->gyro_bias_yaw_dph();
+  }
+  if (!pointing.updated()) return;
+  const msg::PointingSolution& p = pointing.value();
+  if (!p.valid()) {
+    pointing_err_known_ = false;
+    return;
+  }
+  if (first_valid_solution_s_ < 0) first_valid_solution_s_ = tick.time_s();
+  const bool scored = tick.time_s() >= first_valid_solution_s_ + pointing_warmup_s_;
+  double el_err = 0.0;
+  pointing_err_known_ = pointing_score_.compare(p.sensor_time_s(), p.az_deg(), p.el_deg(), p.az_sigma_arcmin(),
+                                                scored, pointing_az_err_arcmin_, el_err);
+  bias_estimate_dph_ = p.gyro_bias_yaw_dph();
+  pointing_az_sigma_arcmin_ = p.az_sigma_arcmin();
 }
 
 // Frames are periods of this task's own clock (k / frame_rate_hz), and the gyro, the true rate
@@ -52,6 +79,7 @@ void ClosedLoopScorer::on_start() {
 // Not delimited by the requests' arrivals: across DDS they come bunched (the bridge is not a
 // real-time thread), and a frame of 30 or 180 gyro samples has not the frame rate's noise.
 void ClosedLoopScorer::on_step(const Tick& tick) {
+  track_pointing(tick);
   const int64_t frame_ns = std::llround(1e9 / frame_rate_hz_);
   if (in_frame_ && tick.time_ns >= frame_end_ns_) {
     close_frame(tick);
@@ -96,7 +124,10 @@ void ClosedLoopScorer::close_frame(const Tick& tick) {
 
   // Scan bookkeeping: entering a scan mode restarts the warm-up, which ends warmup_half_scans
   // half periods after the approach (the first frame inside the scan's range), fixed then.
-  if (is_scan(mode) && !scanning_) approach_end_s_ = score_from_s_ = -1;
+  if (is_scan(mode) && !scanning_) {
+    approach_end_s_ = score_from_s_ = -1;
+    turns_scored_ = 0;
+  }
   if (is_scan(mode) && approach_end_s_ < 0 && region != 0 && region != kBeyondLeft && region != kBeyondRight &&
       mode_status.has_value() && mode_status->peak_rate_dps() > 0) {
     approach_end_s_ = t_s;
@@ -105,6 +136,12 @@ void ClosedLoopScorer::close_frame(const Tick& tick) {
   }
   if (is_scan(mode) && half_scans != last_half_scans_) {
     if (half_scan_times_.size() < half_scan_times_.capacity()) half_scan_times_.push_back(t_s);
+    // Whole periods: the score as it stood at every second turn-around since scoring began, so
+    // that no part of the period (turn-arounds, the fast middle) weighs more than it should.
+    if (scored_ > 0 && ++turns_scored_ % 2 == 0) {
+      whole_periods_err_sq_ = err_sq_;
+      whole_periods_n_ = scored_;
+    }
   }
   if (is_scan(last_mode_) && mode == kStop && !stop_recording_ && !stop_done_) {
     stop_recording_ = true;
@@ -168,6 +205,10 @@ void ClosedLoopScorer::close_frame(const Tick& tick) {
     f.region = region;
     f.turn_around = turn_around;
     f.scored = scored;
+    f.pointing_az_err_arcmin = static_cast<float>(pointing_err_known_ ? pointing_az_err_arcmin_ : kNaN);
+    f.pointing_az_sigma_arcmin = static_cast<float>(pointing_err_known_ ? pointing_az_sigma_arcmin_ : kNaN);
+    f.bias_estimate_dph = static_cast<float>(first_valid_solution_s_ >= 0 ? bias_estimate_dph_ : kNaN);
+    f.bias_true_dph = static_cast<float>(bias_true_dph_);
     trace_.push_back(f);
   }
 
@@ -230,11 +271,23 @@ void ClosedLoopScorer::report(MetricSink& sink) const {
   sink.metric("gyro_noise_rms_dps", scored_ ? std::sqrt(noise_sq_ / n) : kNaN);
   sink.metric("rate_err_rms_between_turns_dps",
               between_turns_ ? std::sqrt(between_turns_err_sq_ / static_cast<double>(between_turns_)) : kNaN);
+  sink.metric("rate_err_rms_whole_periods_dps",
+              whole_periods_n_ ? std::sqrt(whole_periods_err_sq_ / static_cast<double>(whole_periods_n_)) : kNaN);
   sink.metric("scoring_from_s", score_from_s_ >= 0 ? score_from_s_ : kNaN);
   sink.metric("peak_rate_dps", peak_rate_);
   sink.metric("rw_speed_max_abs_dps", rw_max_abs_);
   sink.metric("el_steps", static_cast<double>(steps_.size()));
   sink.metric("frames", static_cast<double>(frames_));
+  const PointingErrorStats p = pointing_score_.stats();
+  sink.metric("pointing_compared", static_cast<double>(p.compared));
+  sink.metric("pointing_az_err_rms_arcmin", p.compared ? p.az_rms_arcmin : kNaN);
+  sink.metric("pointing_az_err_max_arcmin", p.compared ? p.az_max_arcmin : kNaN);
+  sink.metric("pointing_el_err_rms_arcmin", p.compared ? p.el_rms_arcmin : kNaN);
+  sink.metric("pointing_el_err_max_arcmin", p.compared ? p.el_max_arcmin : kNaN);
+  sink.metric("pointing_az_err_in_sigmas_rms", p.compared ? p.az_normalized_rms : kNaN);
+  sink.metric("pointing_az_within_3_sigma", p.compared ? p.az_within_3_sigma : kNaN);
+  sink.metric("gyro_bias_yaw_estimate_dph", bias_estimate_dph_);
+  sink.metric("gyro_bias_yaw_true_dph", bias_true_dph_);
 }
 
 GONDOLA_COMPONENT(ClosedLoopScorer, "scores a closed-loop run (rate error, el steps, RW ring-down)");

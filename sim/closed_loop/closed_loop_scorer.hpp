@@ -22,6 +22,7 @@
 #include <gondola/msg/sim.h>
 
 #include "runtime/component.hpp"
+#include "sim/closed_loop/pointing_score.hpp"
 
 namespace gondola::closed_loop {
 
@@ -34,6 +35,9 @@ struct TraceFrame {
   float el_request_deg, el_deg;
   uint8_t mode, region;
   bool turn_around, scored;
+  float pointing_az_err_arcmin;  // the pointing solution minus truth (nan: none valid)
+  float pointing_az_sigma_arcmin;  // the solution's own 1-sigma
+  float bias_estimate_dph, bias_true_dph;  // the yaw gyro bias, estimated and true
 };
 
 struct ElStep {
@@ -59,7 +63,12 @@ class ClosedLoopScorer final : public Component {
   Input<msg::ModeStatus> mode_status{*this, "mode_status", 100'000'000};
   Input<msg::ElevationRequest> el_request{*this, "el_request", 100'000'000};
   Input<msg::ElevationStatus> el_status{*this, "el_status", 100'000'000};
+  // The flight side's pointing solution, scored against truth at the instant it is for.
+  Input<msg::PointingSolution> pointing{*this, "pointing", 100'000'000};
   Output<msg::LoopScore> score{*this, "score"};
+
+  bool simulation_side() const override { return true; }
+  PointingErrorStats pointing_stats() const { return pointing_score_.stats(); }
 
   const std::vector<TraceFrame>& trace() const { return trace_; }
   const std::vector<ElStep>& el_steps() const { return steps_; }
@@ -77,10 +86,18 @@ class ClosedLoopScorer final : public Component {
  private:
   void close_frame(const Tick& tick);
   void track_elevation(double t_s);
+  void track_pointing(const Tick& tick);
 
   int warmup_half_scans_;
   double max_trace_s_, frame_rate_hz_, score_rate_hz_, stop_window_s_;
   double settle_tolerance_deg_;
+  double pointing_warmup_s_;
+
+  PointingScore pointing_score_;
+  double first_valid_solution_s_ = -1.0;
+  double pointing_az_err_arcmin_ = 0.0, pointing_az_sigma_arcmin_ = 0.0;
+  bool pointing_err_known_ = false;
+  double bias_estimate_dph_ = 0.0, bias_true_dph_ = 0.0;
 
   // Frame accumulators.
   bool in_frame_ = false;
@@ -96,6 +113,8 @@ class ClosedLoopScorer final : public Component {
   uint64_t scored_ = 0;
   double between_turns_err_sq_ = 0;  // of the scored frames inside the scan, away from turn-arounds
   uint64_t between_turns_ = 0;
+  double whole_periods_err_sq_ = 0;  // err_sq_ and scored_ at the last whole period scored
+  uint64_t whole_periods_n_ = 0, turns_scored_ = 0;
   double approach_end_s_ = -1, score_from_s_ = -1;  // < 0: not yet known
   uint64_t irregular_ = 0;  // scanning frames of far from one period's gyro samples (slipped ticks)
   uint64_t interrupted_ = 0;  // scanning frames whose request carried no region (the modes held the rate at 0)

@@ -20,6 +20,7 @@
   <!-- acs -> pcm -->
   <delay to="pivot.rw_state" latency_ms="0.3" jitter_ms="8" seed="21"/>
   <delay to="pivot.az_loop" latency_ms="0.3" jitter_ms="8" seed="22"/>
-  <delay to="modes.pointing" latency_ms="0.3" jitter_ms="8" seed="23"/>
+  <delay to="pointing.gyro" latency_ms="0.3" jitter_ms="8" seed="23"/>
+  <delay to="pointing.encoders" latency_ms="0.3" jitter_ms="8" seed="25"/>
   <delay to="el.encoders" latency_ms="0.3" jitter_ms="8" seed="24"/>
 </scenario>

@@ -58,7 +58,7 @@ struct Result {
 Result result_of(const fs::path& dir, const nlohmann::json& report, const nlohmann::json& scorer_report) {
   Result r{report.value("az", nlohmann::json()), report.value("el", nlohmann::json()),
            scorer_report["components"].value("scorer", nlohmann::json()), {}};
-  for (const char* f : {"az_rate.png", "rate_vs_az.png", "rw_speed.png", "elevation.png"})
+  for (const char* f : {"az_rate.png", "rate_vs_az.png", "rw_speed.png", "elevation.png", "pointing.png"})
     r.figures[f] = read_file(dir / f);
   return r;
 }

@@ -20,6 +20,7 @@ gondola_unit_test(runtime_harness_test SOURCES harness_test.cpp LIBS gondola_sig
 gondola_unit_test(report_plot_test SOURCES plot_test.cpp LIBS gondola_report PkgConfig::CAIRO)
 gondola_unit_test(report_csv_test SOURCES csv_test.cpp LIBS gondola_report)
 gondola_unit_test(azimuth_test SOURCES azimuth_test.cpp LIBS gondola_azimuth)
+gondola_unit_test(pointing_test SOURCES pointing_test.cpp LIBS gondola_pointing)
 gondola_unit_test(pivot_test SOURCES pivot_test.cpp LIBS gondola_pivot)
 gondola_unit_test(runtime_port_test SOURCES port_test.cpp LIBS gondola_runtime)
 gondola_unit_test(runtime_parameter_test SOURCES parameter_test.cpp LIBS gondola_runtime)

@@ -34,8 +34,9 @@ constexpr int kDomain = 184;
 constexpr double kTimeoutS = 10.0;  // generous for a loaded machine; an accepted command answers in ms
 
 // The flight computer's process alone; the plant process is named so that its pointing output
-// becomes the topic "plant/pointing", which this test writes instead of running the plant.
-const char* kDeployment = R"(<deployment name="ground-test" domain="184">
+// becomes the topic "plant/pointing", which this test writes instead of running the plant (an
+// ideal-knowledge deployment: the modes read that truth directly).
+const char* kDeployment = R"(<deployment name="ground-test" domain="184" ideal_knowledge="true">
   <process name="pcm">
     <task name="frame" rate_hz="120">
       <component name="modes" type="ObservingModes"/>

@@ -39,6 +39,7 @@ struct PlantRig {
     set("gyro_bias_yaw_dph", 0);
     set("gyro_bias_pitch_dph", 0);
     set("gyro_bias_roll_dph", 0);
+    set("gyro_bias_walk_dph_per_rt_h", 0);
     set("gyro_quantum_dps", 0);
     set("balloon_rate_dps", 0);
     set("rw_friction_nm", 0);

@@ -1,0 +1,258 @@
+#include "components/pointing/pointing_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "runtime/registry.hpp"
+
+namespace gondola::pointing {
+namespace {
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr int64_t kNsPerS = 1'000'000'000;
+constexpr uint8_t kUsesGyros = 1, kUsesCamera0 = 2, kUsesCamera1 = 4, kUsesEncoders = 8;
+}  // namespace
+
+PointingEstimator::PointingEstimator(std::string name) : Component(std::move(name)) {
+  param(arw_deg_per_rt_h_, {.name = "gyro_arw_deg_per_rt_h", .unit = "deg/sqrt(h)", .min = 1e-4, .max = 10,
+                            .default_value = 0.067,
+                            .description = "the filter's model of the yaw gyro's angle random walk (its datasheet value)"});
+  param(bias_walk_dph_per_rt_h_, {.name = "gyro_bias_walk_dph_per_rt_h", .unit = "deg/h/sqrt(h)", .min = 0,
+                                  .max = 100, .default_value = 0.05,
+                                  .description = "the filter's model of the yaw bias instability (random walk)"});
+  param(initial_bias_sigma_dph_, {.name = "initial_bias_sigma_dph", .unit = "deg/h", .min = 1e-3, .max = 1000,
+                                  .default_value = 5,
+                                  .description = "prior 1-sigma of the yaw bias at the first fix"});
+  param(gate_sigma_, {.name = "gate_sigma", .unit = "sigma", .min = 1, .max = 1000, .default_value = 5,
+                      .description = "a star camera fix further from the estimate than this many sigma is refused"});
+  param(earth_rate_dph_, {.name = "earth_rate_dph", .unit = "deg/h", .min = 0, .max = 20, .default_value = 15.04,
+                          .commandable = Commandable::no,
+                          .description = "the Earth's sidereal rotation, taken out of the yaw gyro"});
+  param(latitude_deg_, {.name = "latitude_deg", .unit = "deg", .min = -90, .max = 90, .default_value = -77.85,
+                        .description = "latitude for the Earth's rotation seen by the yaw gyro (-Omega sin(lat))"});
+  param(el_offset_sigma_deg_, {.name = "el_offset_sigma_deg", .unit = "deg", .min = 1e-4, .max = 10,
+                               .default_value = 0.1,
+                               .description = "prior 1-sigma of the encoders' elevation offset, which the star "
+                                              "cameras estimate"});
+  param(el_offset_walk_deg_per_rt_h_, {.name = "el_offset_walk_deg_per_rt_h", .unit = "deg/sqrt(h)", .min = 0,
+                                       .max = 10, .default_value = 0.01,
+                                       .description = "how fast the encoders' offset may wander (flexure, "
+                                                      "temperature)"});
+  param(fix_stale_s_, {.name = "camera_in_use_s", .unit = "s", .min = 0.1, .max = 3600, .default_value = 5,
+                       .description = "a camera counts as in use for this long after its last accepted fix"});
+  ev_outlier_ = events().declare("star_camera_outlier", Severity::warning, 10 * kNsPerS);
+  ev_gyro_restart_ = events().declare("gyro_restarted", Severity::warning);
+  ev_no_gyro_ = events().declare("gyros_stale", Severity::warning, 10 * kNsPerS);
+  ev_no_fix_ = events().declare("no_star_camera_fix", Severity::warning, 60 * kNsPerS);
+  on_parameters_changed();
+}
+
+void PointingEstimator::on_parameters_changed() {
+  AzimuthFilterModel m;
+  m.gyro_arw_deg_per_rt_s = arw_deg_per_rt_h_ / 60.0;
+  m.bias_walk_dps_per_rt_s = bias_walk_dph_per_rt_h_ / 3600.0 / 60.0;
+  m.initial_bias_sigma_dps = initial_bias_sigma_dph_ / 3600.0;
+  m.gate_sigma = gate_sigma_;
+  az_.set_model(m);
+  earth_yaw_dps_ = -earth_rate_dph_ / 3600.0 * std::sin(latitude_deg_ * kRadPerDeg);
+}
+
+void PointingEstimator::on_start() {
+  az_.reset();
+  gyro_seen_ = false;
+  turned_deg_ = rate_dps_ = 0.0;
+  encoders_fresh_ = false;
+  el_offset_deg_ = el_rate_dps_ = 0.0;
+  el_offset_var_ = el_offset_sigma_deg_ * el_offset_sigma_deg_;
+  fix_seen_[0] = fix_seen_[1] = false;
+  history_size_ = history_next_ = 0;
+  fixes_accepted_ = fixes_refused_ = fixes_too_late_ = invalid_frames_ = gyro_restarts_ = 0;
+  worst_innovation_sigma_ = 0.0;
+}
+
+void PointingEstimator::read_gyro() {
+  if (!gyro.updated() || !gyro->valid()) return;
+  const msg::GyroAngles& g = gyro.value();
+  // The instant the integrated angle is for: its last sample, before the readout reached us.
+  const int64_t t_ns = now_ns() - gyro.age_ns() - static_cast<int64_t>(std::llround(g.sample_age_s() * 1e9));
+  // A gyro that counts from zero again (its process restarted) breaks the chain of increments:
+  // what the filter knew of where it points no longer follows from the gyro.
+  if (gyro_seen_ && (g.integrated_s() < last_integrated_s_ || g.samples() < last_samples_)) {
+    events().raise(ev_gyro_restart_, "gyro angles restarted (%.3f s after %.3f s): waiting for a star camera fix",
+                   g.integrated_s(), last_integrated_s_);
+    ++gyro_restarts_;
+    az_.reset();
+    history_size_ = history_next_ = 0;
+    gyro_seen_ = false;
+  }
+  if (gyro_seen_) {
+    const double dt_s = g.integrated_s() - last_integrated_s_;
+    if (dt_s > 0.0) {
+      const double turned = (g.yaw_angle_deg() - last_angle_deg_) - earth_yaw_dps_ * dt_s;
+      az_.propagate(turned, dt_s);
+      turned_deg_ += turned;
+      rate_dps_ = turned / dt_s - az_.bias_dps();
+    }
+  }
+  gyro_seen_ = true;
+  last_angle_deg_ = g.yaw_angle_deg();
+  last_integrated_s_ = g.integrated_s();
+  last_samples_ = g.samples();
+  gyro_time_ns_ = t_ns;
+  gyro_clock_s_ = g.integrated_s();
+  Past& p = history_[history_next_];
+  p = {t_ns, turned_deg_, el_encoders_deg_};
+  history_next_ = (history_next_ + 1) % kHistory;
+  history_size_ = std::min(history_size_ + 1, kHistory);
+}
+
+void PointingEstimator::read_encoders() {
+  encoders_fresh_ = encoders.has_value() && !encoders.stale() && std::isfinite(encoders->port_deg()) &&
+                    std::isfinite(encoders->starboard_deg());
+  if (!encoders_fresh_ || !encoders.updated()) return;
+  const double el = 0.5 * (encoders->port_deg() + encoders->starboard_deg());
+  const int64_t t_ns = now_ns() - encoders.age_ns();
+  if (t_ns > el_time_ns_ && el_time_ns_ != 0)
+    el_rate_dps_ = (el - el_encoders_deg_) / (static_cast<double>(t_ns - el_time_ns_) * 1e-9);
+  el_encoders_deg_ = el;
+  el_time_ns_ = t_ns;
+}
+
+bool PointingEstimator::past_at(int64_t t_ns, Past& out) const {
+  if (history_size_ == 0) return false;
+  // Newest first: entries are in time order around the ring.
+  const Past* newer = nullptr;
+  for (size_t i = 1; i <= history_size_; ++i) {
+    const Past& p = history_[(history_next_ + kHistory - i) % kHistory];
+    if (p.t_ns <= t_ns) {
+      if (!newer) {
+        out = p;  // after the newest entry: nothing turned since it that the frame knows of
+        out.t_ns = t_ns;
+        return true;
+      }
+      const double f = static_cast<double>(t_ns - p.t_ns) / static_cast<double>(newer->t_ns - p.t_ns);
+      out.t_ns = t_ns;
+      out.turned_deg = p.turned_deg + f * (newer->turned_deg - p.turned_deg);
+      out.el_encoders_deg = p.el_encoders_deg + f * (newer->el_encoders_deg - p.el_encoders_deg);
+      return true;
+    }
+    newer = &p;
+  }
+  return false;  // older than the history
+}
+
+const PointingEstimator::Past& PointingEstimator::oldest() const {
+  return history_[(history_next_ + kHistory - history_size_) % kHistory];
+}
+
+void PointingEstimator::use_fix(const Input<msg::StarCameraSolution>& camera, int index) {
+  if (!camera.updated() || !camera->valid() || !gyro_seen_) return;
+  const msg::StarCameraSolution& c = camera.value();
+  if (!std::isfinite(c.az_deg()) || !std::isfinite(c.el_deg()) || !std::isfinite(c.latency_s()) ||
+      !(c.sigma_arcsec() >= 0.0) || !(c.latency_s() >= 0.0))
+    return;
+  const int64_t exposure_ns = now_ns() - camera.age_ns() - static_cast<int64_t>(std::llround(c.latency_s() * 1e9));
+  // A fix no better than an arcsecond is not believed to be better (the filter's floor).
+  const double sky_sigma_deg = std::max(c.sigma_arcsec(), 1.0) / 3600.0;
+  double az_sigma_deg = sky_sigma_deg / std::max(std::cos(c.el_deg() * kRadPerDeg), 1e-3);
+  Past then;
+  if (!past_at(exposure_ns, then)) {
+    // Exposed before the first gyro angle reached us (the cameras and the gyros start together,
+    // and the first samples over DDS can be lost while the link forms): the first fix still
+    // starts the filter, its sigma widened by how far the gondola may have turned in the gap.
+    const double gap_s = history_size_ ? static_cast<double>(oldest().t_ns - exposure_ns) * 1e-9 : 1e9;
+    if (az_.initialized() || gap_s > kLongestGapBeforeHistoryS) {
+      ++fixes_too_late_;
+      return;
+    }
+    then = oldest();
+    az_sigma_deg = std::hypot(az_sigma_deg, (std::abs(rate_dps_) + kRestRateDps) * gap_s);
+  }
+  const double tau_s = static_cast<double>(gyro_time_ns_ - exposure_ns) * 1e-9;
+  const FixOutcome outcome = az_.fix(c.az_deg(), az_sigma_deg, tau_s, turned_deg_ - then.turned_deg);
+  if (outcome == FixOutcome::refused) {
+    ++fixes_refused_;
+    events().raise(ev_outlier_, "star camera %d fix refused: %.4f deg from the estimate, %.1f sigma", index,
+                   az_.last_innovation_deg(), az_.last_innovation_deg() / az_.last_innovation_sigma_deg());
+    return;
+  }
+  ++fixes_accepted_;
+  if (outcome == FixOutcome::accepted && az_.last_innovation_sigma_deg() > 0.0)
+    worst_innovation_sigma_ =
+        std::max(worst_innovation_sigma_, std::abs(az_.last_innovation_deg()) / az_.last_innovation_sigma_deg());
+  last_fix_ns_[index] = exposure_ns;
+  fix_seen_[index] = true;
+  // The encoders' offset (prior 0, el_offset_sigma_deg): a scalar Kalman update on camera el
+  // minus the encoders' el at the exposure.
+  if (!encoders_fresh_) return;
+  const double r = sky_sigma_deg * sky_sigma_deg;
+  const double k = el_offset_var_ / (el_offset_var_ + r);
+  el_offset_deg_ += k * (c.el_deg() - then.el_encoders_deg - el_offset_deg_);
+  el_offset_var_ *= 1.0 - k;
+}
+
+void PointingEstimator::publish() {
+  const bool gyro_fresh = gyro.has_value() && !gyro.stale() && gyro->valid();
+  if (!gyro_fresh && gyro_seen_) events().raise(ev_no_gyro_, "gyros stale: the pointing solution is invalid");
+  uint8_t sensors = 0;
+  if (gyro_fresh) sensors |= kUsesGyros;
+  if (encoders_fresh_) sensors |= kUsesEncoders;
+  int64_t newest_fix_ns = 0;
+  bool any_fix = false;
+  for (int i = 0; i < 2; ++i) {
+    if (!fix_seen_[i]) continue;
+    if (!any_fix || last_fix_ns_[i] > newest_fix_ns) newest_fix_ns = last_fix_ns_[i];
+    any_fix = true;
+    if (static_cast<double>(now_ns() - last_fix_ns_[i]) * 1e-9 <= fix_stale_s_) sensors |= i == 0 ? kUsesCamera0 : kUsesCamera1;
+  }
+  const double fix_age_s = any_fix ? static_cast<double>(now_ns() - newest_fix_ns) * 1e-9 : -1.0;
+  if (fix_age_s > 60.0)
+    events().raise(ev_no_fix_, "no star camera fix for %.0f s: az uncertainty %.2f arcmin", fix_age_s,
+                   az_.az_sigma_deg() * 60.0);
+
+  const bool valid = gyro_fresh && encoders_fresh_ && az_.initialized();
+  if (!valid) ++invalid_frames_;
+  const double el_var = el_offset_var_;
+  // Projected from the gyros' last sample to now, the instant the frame acts on.
+  const double since_gyro_s = static_cast<double>(now_ns() - gyro_time_ns_) * 1e-9;
+  double az = std::fmod(az_.az_deg() + rate_dps_ * since_gyro_s, 360.0);
+  out_.az_deg(az < 0.0 ? az + 360.0 : az);
+  out_.sensor_time_s(gyro_clock_s_ + since_gyro_s);
+  out_.el_deg(el_encoders_deg_ + el_offset_deg_);
+  out_.az_rate_dps(rate_dps_);
+  out_.el_rate_dps(el_rate_dps_);
+  out_.valid(valid);
+  out_.az_sigma_arcmin(az_.az_sigma_deg() * 60.0);
+  out_.el_sigma_arcmin(std::sqrt(el_var) * 60.0);
+  out_.gyro_bias_yaw_dph(az_.bias_dps() * 3600.0);
+  out_.star_camera_age_s(fix_age_s);
+  out_.sensors(sensors);
+  solution.write(out_);
+}
+
+void PointingEstimator::on_step(const Tick& tick) {
+  read_encoders();
+  read_gyro();
+  use_fix(star_camera_0, 0);
+  use_fix(star_camera_1, 1);
+  el_offset_var_ += el_offset_walk_deg_per_rt_h_ * el_offset_walk_deg_per_rt_h_ / 3600.0 *
+                                          static_cast<double>(tick.period_ns) * 1e-9;
+  publish();
+}
+
+void PointingEstimator::report(MetricSink& sink) const {
+  sink.metric("fixes_accepted", static_cast<double>(fixes_accepted_));
+  sink.metric("fixes_refused", static_cast<double>(fixes_refused_));
+  sink.metric("fixes_too_late", static_cast<double>(fixes_too_late_));
+  sink.metric("invalid_frames", static_cast<double>(invalid_frames_));
+  sink.metric("gyro_restarts", static_cast<double>(gyro_restarts_));
+  sink.metric("worst_innovation_sigma", worst_innovation_sigma_);
+  sink.metric("final_gyro_bias_yaw_dph", az_.bias_dps() * 3600.0);
+  sink.metric("final_az_sigma_arcmin", az_.az_sigma_deg() * 60.0);
+}
+
+GONDOLA_COMPONENT(PointingEstimator,
+                  "120 Hz pointing solution: gyros integrated, az and yaw bias from star camera fixes (Kalman), el "
+                  "from encoders");
+
+}  // namespace gondola::pointing

@@ -1,0 +1,40 @@
+#include "sim/star_camera_model.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace gondola::sim {
+
+void StarCameraModel::start(int64_t t_ns) {
+  rng_.reseed(config_.seed);
+  next_exposure_ns_ = t_ns + std::llround(config_.phase_s * 1e9);
+  pending_ = false;
+  taken_ = delivered_ = StarCameraReading{};
+}
+
+bool StarCameraModel::update(int64_t t_ns, double az_deg, double el_deg, double az_rate_dps) {
+  bool delivered = false;
+  if (pending_ && t_ns >= due_ns_) {
+    delivered_ = taken_;
+    pending_ = false;
+    delivered = true;
+  }
+  if (t_ns >= next_exposure_ns_) {
+    ++taken_.exposures;
+    taken_.valid = config_.enabled && std::abs(az_rate_dps) <= config_.max_rate_dps;
+    if (taken_.valid) {
+      const double sigma_deg = config_.sigma_arcsec / 3600.0;
+      const double cos_el = std::max(std::cos(el_deg * std::numbers::pi / 180.0), 1e-3);
+      double az = std::fmod(az_deg + sigma_deg / cos_el * rng_.normal(), 360.0);
+      taken_.az_deg = az < 0.0 ? az + 360.0 : az;
+      taken_.el_deg = el_deg + sigma_deg * rng_.normal();
+    }
+    due_ns_ = t_ns + std::llround(config_.latency_s * 1e9);
+    pending_ = true;
+    const int64_t period_ns = std::llround(1e9 / config_.rate_hz);
+    while (next_exposure_ns_ <= t_ns) next_exposure_ns_ += period_ns;
+  }
+  return delivered;
+}
+
+}  // namespace gondola::sim
