@@ -119,6 +119,7 @@ double number_at(const nlohmann::json& j, const std::vector<std::string>& path) 
 struct Row {
   double rate_err_dps, rate_err_whole_dps, pointing_az_arcmin, pointing_az_max_arcmin, pointing_el_arcmin;
   double bias_est_dph, bias_true_dph;
+  double rw_max_dps, rw_voltage_limited_s;  // why a case misses the rate bar, usually
 };
 
 Row row_of(const nlohmann::json& r) {
@@ -128,7 +129,10 @@ Row row_of(const nlohmann::json& r) {
           number_at(r, {"pointing", "az_err_max_arcmin"}),
           number_at(r, {"pointing", "el_err_rms_arcmin"}),
           number_at(r, {"pointing", "gyro_bias_yaw_estimate_dph"}),
-          number_at(r, {"pointing", "gyro_bias_yaw_true_dph"})};
+          number_at(r, {"pointing", "gyro_bias_yaw_true_dph"}),
+          number_at(r, {"rw", "speed_max_abs_dps"}),
+          number_at(r, {"components", "plant", "rw_voltage_limited_ticks"}) /
+              number_at(r, {"tasks", "fast", "rate_hz"})};
 }
 
 std::string fmt(const char* f, double v) {
@@ -140,7 +144,11 @@ std::string fmt(const char* f, double v) {
 
 std::string verdict(const Row& r) {
   std::string why;
-  if (!(r.rate_err_dps < kRateBarDps)) why += "rate error above 0.02 deg/s";
+  if (!(r.rate_err_dps < kRateBarDps)) {
+    why += "rate error above 0.02 deg/s";
+    if (r.rw_voltage_limited_s > 0)
+      why += " (the wheel at its voltage limit for " + fmt("%.0f", r.rw_voltage_limited_s) + " s)";
+  }
   if (!(r.pointing_az_arcmin < kPointingBarArcmin))
     why += std::string(why.empty() ? "" : "; ") + "pointing error above 1 arcmin";
   return why.empty() ? "meets both bars" : why;
@@ -156,12 +164,13 @@ void write_outputs(const fs::path& out, const std::string& scenario, const std::
     md << " " << a.label() << " |";
     csv << "," << a.label();
   }
-  md << " rate err [deg/s] | rate err, whole periods [deg/s] | pointing az RMS [arcmin] | az max [arcmin] | "
-        "el RMS [arcmin] | bias est / true [deg/h] | verdict |\n|---|";
+  md << " rate err [deg/s] | rate err, whole periods [deg/s] | RW max [deg/s] | pointing az RMS [arcmin] | "
+        "az max [arcmin] | el RMS [arcmin] | bias est / true [deg/h] | verdict |\n|---|";
   csv << ",rate_err_rms_dps,rate_err_rms_whole_periods_dps,pointing_az_err_rms_arcmin,pointing_az_err_max_arcmin,"
-         "pointing_el_err_rms_arcmin,gyro_bias_yaw_estimate_dph,gyro_bias_yaw_true_dph,exit\n";
+         "pointing_el_err_rms_arcmin,gyro_bias_yaw_estimate_dph,gyro_bias_yaw_true_dph,rw_speed_max_abs_dps,"
+         "rw_voltage_limited_s,exit\n";
   for (size_t i = 0; i < axes.size(); ++i) md << "---|";
-  md << "---|---|---|---|---|---|---|\n";
+  md << "---|---|---|---|---|---|---|---|\n";
   nlohmann::json j = nlohmann::json::array();
   for (const Case& c : cases) {
     const Row r = row_of(c.report);
@@ -175,18 +184,20 @@ void write_outputs(const fs::path& out, const std::string& scenario, const std::
     }
     const bool ran = WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
     md << " " << fmt("%.4f", r.rate_err_dps) << " | " << fmt("%.4f", r.rate_err_whole_dps) << " | "
-       << fmt("%.3f", r.pointing_az_arcmin) << " | " << fmt("%.3f", r.pointing_az_max_arcmin) << " | "
+       << fmt("%.0f", r.rw_max_dps) << " | " << fmt("%.3f", r.pointing_az_arcmin) << " | " << fmt("%.3f", r.pointing_az_max_arcmin) << " | "
        << fmt("%.3f", r.pointing_el_arcmin) << " | " << fmt("%.2f", r.bias_est_dph) << " / "
        << fmt("%.2f", r.bias_true_dph) << " | "
        << (ran ? verdict(r) : "did not run: " + process::exit_text(c.status) + ", see " + (c.dir / "run.log").string())
        << " |\n";
     csv << "," << r.rate_err_dps << "," << r.rate_err_whole_dps << "," << r.pointing_az_arcmin << ","
         << r.pointing_az_max_arcmin << "," << r.pointing_el_arcmin << "," << r.bias_est_dph << "," << r.bias_true_dph
-        << "," << process::exit_text(c.status) << "\n";
+        << "," << r.rw_max_dps << "," << r.rw_voltage_limited_s << "," << process::exit_text(c.status) << "\n";
     jc["rate_err_rms_dps"] = r.rate_err_dps;
     jc["rate_err_rms_whole_periods_dps"] = r.rate_err_whole_dps;
     jc["pointing_az_err_rms_arcmin"] = r.pointing_az_arcmin;
     jc["pointing_az_err_max_arcmin"] = r.pointing_az_max_arcmin;
+    jc["rw_speed_max_abs_dps"] = r.rw_max_dps;
+    jc["rw_voltage_limited_s"] = r.rw_voltage_limited_s;
     jc["verdict"] = ran ? verdict(r) : "did not run";
     j.push_back(jc);
   }

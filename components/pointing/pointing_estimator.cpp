@@ -38,12 +38,17 @@ PointingEstimator::PointingEstimator(std::string name) : Component(std::move(nam
                                        .max = 10, .default_value = 0.01,
                                        .description = "how fast the encoders' offset may wander (flexure, "
                                                       "temperature)"});
+  param(reset_after_refused_, {.name = "reset_after_refused", .unit = "fixes", .min = 2, .max = 1000,
+                               .default_value = 6,
+                               .description = "star camera fixes refused in a row after which the solution starts "
+                                              "again from the next fix (the estimate, not the cameras, went wrong)"});
   param(fix_stale_s_, {.name = "camera_in_use_s", .unit = "s", .min = 0.1, .max = 3600, .default_value = 5,
                        .description = "a camera counts as in use for this long after its last accepted fix"});
   ev_outlier_ = events().declare("star_camera_outlier", Severity::warning, 10 * kNsPerS);
   ev_gyro_restart_ = events().declare("gyro_restarted", Severity::warning);
   ev_no_gyro_ = events().declare("gyros_stale", Severity::warning, 10 * kNsPerS);
   ev_no_fix_ = events().declare("no_star_camera_fix", Severity::warning, 60 * kNsPerS);
+  ev_reset_ = events().declare("pointing_reset", Severity::warning);
   on_parameters_changed();
 }
 
@@ -66,7 +71,8 @@ void PointingEstimator::on_start() {
   el_offset_var_ = el_offset_sigma_deg_ * el_offset_sigma_deg_;
   fix_seen_[0] = fix_seen_[1] = false;
   history_size_ = history_next_ = 0;
-  fixes_accepted_ = fixes_refused_ = fixes_too_late_ = invalid_frames_ = gyro_restarts_ = 0;
+  fixes_accepted_ = fixes_refused_ = fixes_too_late_ = invalid_frames_ = gyro_restarts_ = resets_ = 0;
+  refused_in_a_row_ = 0;
   worst_innovation_sigma_ = 0.0;
 }
 
@@ -174,8 +180,18 @@ void PointingEstimator::use_fix(const Input<msg::StarCameraSolution>& camera, in
     ++fixes_refused_;
     events().raise(ev_outlier_, "star camera %d fix refused: %.4f deg from the estimate, %.1f sigma", index,
                    az_.last_innovation_deg(), az_.last_innovation_deg() / az_.last_innovation_sigma_deg());
+    // One camera's outlier alternates with the other's good fixes; refusals in a row from both
+    // mean the estimate, not the cameras, went wrong (a gyro fault): start again from the next fix.
+    if (++refused_in_a_row_ >= reset_after_refused_) {
+      events().raise(ev_reset_, "%d star camera fixes in a row refused: the solution starts again from the next",
+                     refused_in_a_row_);
+      ++resets_;
+      refused_in_a_row_ = 0;
+      az_.reset();
+    }
     return;
   }
+  refused_in_a_row_ = 0;
   ++fixes_accepted_;
   if (outcome == FixOutcome::accepted && az_.last_innovation_sigma_deg() > 0.0)
     worst_innovation_sigma_ =
@@ -246,6 +262,7 @@ void PointingEstimator::report(MetricSink& sink) const {
   sink.metric("fixes_too_late", static_cast<double>(fixes_too_late_));
   sink.metric("invalid_frames", static_cast<double>(invalid_frames_));
   sink.metric("gyro_restarts", static_cast<double>(gyro_restarts_));
+  sink.metric("resets", static_cast<double>(resets_));
   sink.metric("worst_innovation_sigma", worst_innovation_sigma_);
   sink.metric("final_gyro_bias_yaw_dph", az_.bias_dps() * 3600.0);
   sink.metric("final_az_sigma_arcmin", az_.az_sigma_deg() * 60.0);

@@ -60,6 +60,8 @@ class PointingEstimator final : public Component {
   double arw_deg_per_rt_h_, bias_walk_dph_per_rt_h_, initial_bias_sigma_dph_, gate_sigma_;
   double earth_rate_dph_, latitude_deg_, el_offset_sigma_deg_, el_offset_walk_deg_per_rt_h_;
   double fix_stale_s_;
+  int reset_after_refused_;
+  int refused_in_a_row_ = 0;
 
   AzimuthFilter az_;
   double earth_yaw_dps_ = 0.0;
@@ -83,9 +85,10 @@ class PointingEstimator final : public Component {
 
   // Run statistics.
   uint64_t fixes_accepted_ = 0, fixes_refused_ = 0, fixes_too_late_ = 0, invalid_frames_ = 0, gyro_restarts_ = 0;
+  uint64_t resets_ = 0;
   double worst_innovation_sigma_ = 0.0;
 
-  EventLog::Id ev_outlier_, ev_gyro_restart_, ev_no_gyro_, ev_no_fix_;
+  EventLog::Id ev_outlier_, ev_gyro_restart_, ev_no_gyro_, ev_no_fix_, ev_reset_;
   msg::PointingSolution out_;
 };
 

@@ -332,6 +332,8 @@ void add_closed_loop_report(const Assembly& assembly, nlohmann::json& report, co
                           {"el_err_max_arcmin", metric("pointing_el_err_max_arcmin")},
                           {"az_err_in_sigmas_rms", metric("pointing_az_err_in_sigmas_rms")},
                           {"az_within_3_sigma", metric("pointing_az_within_3_sigma")},
+                          {"az_sigma_max_arcmin", metric("pointing_az_sigma_max_arcmin")},
+                          {"az_err_last_arcmin", metric("pointing_az_err_last_arcmin")},
                           {"gyro_bias_yaw_estimate_dph", metric("gyro_bias_yaw_estimate_dph")},
                           {"gyro_bias_yaw_true_dph", metric("gyro_bias_yaw_true_dph")}};
   report["rw"] = {{"speed_max_abs_dps", metric("rw_speed_max_abs_dps")},

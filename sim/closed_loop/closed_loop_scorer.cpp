@@ -52,6 +52,7 @@ void ClosedLoopScorer::on_start() {
   pointing_score_.start(4096);  // 0.3 s of truth at 13 kHz: solutions arrive a frame or a DDS hop late
   first_valid_solution_s_ = -1.0;
   pointing_err_known_ = false;
+  pointing_az_sigma_max_arcmin_ = 0.0;
 }
 
 void ClosedLoopScorer::track_pointing(const Tick& tick) {
@@ -72,6 +73,7 @@ void ClosedLoopScorer::track_pointing(const Tick& tick) {
                                                 scored, pointing_az_err_arcmin_, el_err);
   bias_estimate_dph_ = p.gyro_bias_yaw_dph();
   pointing_az_sigma_arcmin_ = p.az_sigma_arcmin();
+  if (scored) pointing_az_sigma_max_arcmin_ = std::max(pointing_az_sigma_max_arcmin_, p.az_sigma_arcmin());
 }
 
 // Frames are periods of this task's own clock (k / frame_rate_hz), and the gyro, the true rate
@@ -286,6 +288,8 @@ void ClosedLoopScorer::report(MetricSink& sink) const {
   sink.metric("pointing_el_err_max_arcmin", p.compared ? p.el_max_arcmin : kNaN);
   sink.metric("pointing_az_err_in_sigmas_rms", p.compared ? p.az_normalized_rms : kNaN);
   sink.metric("pointing_az_within_3_sigma", p.compared ? p.az_within_3_sigma : kNaN);
+  sink.metric("pointing_az_sigma_max_arcmin", p.compared ? pointing_az_sigma_max_arcmin_ : kNaN);
+  sink.metric("pointing_az_err_last_arcmin", pointing_err_known_ ? pointing_az_err_arcmin_ : kNaN);
   sink.metric("gyro_bias_yaw_estimate_dph", bias_estimate_dph_);
   sink.metric("gyro_bias_yaw_true_dph", bias_true_dph_);
 }

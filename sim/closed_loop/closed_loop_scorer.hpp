@@ -95,7 +95,7 @@ class ClosedLoopScorer final : public Component {
 
   PointingScore pointing_score_;
   double first_valid_solution_s_ = -1.0;
-  double pointing_az_err_arcmin_ = 0.0, pointing_az_sigma_arcmin_ = 0.0;
+  double pointing_az_err_arcmin_ = 0.0, pointing_az_sigma_arcmin_ = 0.0, pointing_az_sigma_max_arcmin_ = 0.0;
   bool pointing_err_known_ = false;
   double bias_estimate_dph_ = 0.0, bias_true_dph_ = 0.0;
 

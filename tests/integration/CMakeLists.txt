@@ -14,6 +14,7 @@ endfunction()
 # Closed-loop runs on simulated time, asserting docs/control-system.md §6 (each test runs minutes of
 # simulated time).
 gondola_integration_test(closed_loop_test TIMEOUT 600 LIBS gondola_components)
+gondola_integration_test(pointing_closed_loop_test TIMEOUT 600 LIBS gondola_components)
 
 # The ground tools (gondola topic|cmd|param) against `gondola run` of tests/data/ground-pcm.xml (DDS domain 186).
 gondola_integration_test(ground_tools_test TIMEOUT 120 LIBS gondola_runtime_dds nlohmann_json::nlohmann_json

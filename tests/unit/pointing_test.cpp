@@ -238,6 +238,25 @@ TEST_F(Estimator, AFirstFixExposedBeforeTheFirstGyroAngleStartsTheSolutionWithAW
   EXPECT_EQ(metric(pointing, "fixes_accepted"), 1.0);
 }
 
+// A gyro reading 0.5 deg/s that the gondola does not turn (a gyro fault the filter cannot see):
+// every fix is refused as an outlier until, after reset_after_refused in a row, the solution
+// starts again from the next fix, and says so.
+TEST_F(Estimator, FixesRefusedInARowRestartTheSolutionFromTheNextFix) {
+  frame(true);
+  bias_dps = 0.5;  // the gyro's error, unmodelled
+  int refused_before_reset = 0;
+  for (int s = 1; s <= 12 && metric(pointing, "resets") == 0.0; ++s) {
+    for (int i = 0; i < 120; ++i) frame(i == 0);
+    refused_before_reset = static_cast<int>(metric(pointing, "fixes_refused"));
+  }
+  EXPECT_EQ(metric(pointing, "resets"), 1.0);
+  EXPECT_EQ(refused_before_reset, 6);
+  EXPECT_EQ(total_of(pointing.events(), "pointing_reset"), 1u);
+  frame(true);
+  EXPECT_TRUE(solution->valid());
+  EXPECT_NEAR(solution->az_deg(), az0_deg, 1e-3) << "started again from the camera";
+}
+
 TEST_F(Estimator, ABrokenStarCameraSampleIsIgnored) {
   frame(true);
   const double az = solution->az_deg();
