@@ -46,11 +46,13 @@ TEST_F(SecurityInit, AProcessPublishesItsOutputsAndReadsItsInputsAndCommandQueue
   const Grant& acs = grant_of(grants_, "acs");
   const Grant& pcm = grant_of(grants_, "pcm");
   // The plant (in acs) feeds pcm; the modes (in pcm) feed acs.
-  EXPECT_TRUE(acs.publish.count("plant/pointing"));
-  EXPECT_TRUE(pcm.subscribe.count("plant/pointing"));
+  EXPECT_TRUE(acs.publish.count("plant/gyro_angles"));
+  EXPECT_TRUE(pcm.subscribe.count("plant/gyro_angles"));
   EXPECT_TRUE(pcm.publish.count("modes/az_rate_request"));
   EXPECT_TRUE(acs.subscribe.count("modes/az_rate_request"));
-  EXPECT_FALSE(pcm.publish.count("plant/pointing"));
+  EXPECT_FALSE(pcm.publish.count("plant/gyro_angles"));
+  // The plant's truth reaches no flight process: nothing in pcm reads it.
+  EXPECT_FALSE(pcm.subscribe.count("plant/pointing"));
   EXPECT_FALSE(acs.publish.count("modes/az_rate_request"));
   // Commands: read by the process holding the component, written by no process.
   EXPECT_TRUE(pcm.subscribe.count("cmd/modes/command"));
