@@ -216,7 +216,8 @@ void write_outputs(const fs::path& out, const std::string& scenario, const std::
   auto& top = fig.axes(0, 0);
   top.title = "az rate error per case (sweep.md lists each case's values)";
   top.xlabel = "case";
-  top.ylabel = "deg/s RMS";
+  top.ylabel = "deg/s RMS (log)";
+  top.log_y = true;  // a case that meets the bar and one that lost the scan differ by 100x
   top.points("scored scan frames", x, rate);
   top.points("whole scan periods", x, whole);
   top.hline(kRateBarDps, "bar 0.02 deg/s", plot::Color::red());
@@ -275,22 +276,29 @@ int cmd_sweep(const std::vector<std::string>& argv_in) {
       }
     cases = grown;
   }
-  cli::make_output_dir("--out", out.string());
+  // Every case is checked with its own values before anything is written or run (a value out of
+  // range, say): a sweep that cannot run leaves nothing behind.
+  std::vector<std::string> texts;
   for (size_t i = 0; i < cases.size(); ++i) {
     Case& c = cases[i];
     c.index = static_cast<int>(i + 1);
     char name[32];
     std::snprintf(name, sizeof name, "case-%02d", c.index);
     c.dir = out / name;
-    fs::create_directories(c.dir);
-    const fs::path file = c.dir / "scenario.xml";
-    std::ofstream(file) << case_scenario(base_text, axes, c.values);
-    // Refused here with the case's own lines, before any case runs (a value out of range, say).
+    texts.push_back(case_scenario(base_text, axes, c.values));
     try {
-      closed_loop::check_scenario(closed_loop::load_scenario(file.string()), spec, all_components());
+      closed_loop::check_scenario(closed_loop::parse_scenario(texts.back(), (c.dir / "scenario.xml").string()), spec,
+                                  all_components());
     } catch (const DeploymentError& e) {
-      throw cli::UsageError(std::string("case ") + name + ": " + e.what());
+      std::string values;
+      for (size_t a = 0; a < axes.size(); ++a) values += (a ? " " : "") + axes[a].label() + "=" + c.values[a];
+      throw cli::UsageError(std::string(name) + " (" + values + ") cannot run, nothing was started: " + e.what());
     }
+  }
+  cli::make_output_dir("--out", out.string());
+  for (size_t i = 0; i < cases.size(); ++i) {
+    fs::create_directories(cases[i].dir);
+    std::ofstream(cases[i].dir / "scenario.xml") << texts[i];
   }
 
   std::fprintf(stderr, "sweep: %zu cases of %s on %s, %ld at a time, into %s\n", cases.size(), scenario_path.c_str(),

@@ -238,11 +238,14 @@ void ClosedLoopScorer::track_elevation(double t_s) {
   const double req = el_request->angle_deg();
   const double el = truth->el_deg();
   if (!el_known_ || std::abs(req - el_req_) > 1e-9) {
-    if (el_known_ && steps_.size() < steps_.capacity())
-      steps_.push_back(ElStep{t_s, el_req_, req, kNaN, kNaN, kNaN, kNaN});
+    // A request that moves by less than kSmallestElStepDeg is not a step: a goto or a stop
+    // holding the elevation the pointing solution reports moves it by that solution's error.
+    if (el_known_ && std::abs(req - el_req_) >= kSmallestElStepDeg) {
+      if (steps_.size() < steps_.capacity()) steps_.push_back(ElStep{t_s, el_req_, req, kNaN, kNaN, kNaN, kNaN});
+      moving_seen_ = false;
+    }
     el_known_ = true;
     el_req_ = req;
-    moving_seen_ = false;
   }
   if (steps_.empty()) return;
   ElStep& s = steps_.back();

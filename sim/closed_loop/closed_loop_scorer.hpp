@@ -52,6 +52,9 @@ struct ElStep {
 // docs/control-system.md §6: an elevation step has landed within 4 encoder counts (0.02 deg; 4
 // counts of 0.0055 deg are 0.022 deg, the bar is the paper's 0.02).
 inline constexpr double kElStepLandedDeg = 0.02;
+// A change of the elevation request smaller than this is not scored as a step (a fifth of an
+// encoder count; the smallest step any mode commands is far larger).
+inline constexpr double kSmallestElStepDeg = 0.001;
 
 class ClosedLoopScorer final : public Component {
  public:

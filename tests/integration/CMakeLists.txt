@@ -29,6 +29,8 @@ gondola_integration_test(launcher_test TIMEOUT 300 LIBS nlohmann_json::nlohmann_
 
 # The command line's answers to bad input (exit status 2 and the message), running build/gondola.
 gondola_integration_test(cli_errors_test TIMEOUT 120)
+# gondola sweep: a small grid of sine-scan-short cases, and the sweeps refused before a case runs.
+gondola_integration_test(sweep_test TIMEOUT 300 LIBS nlohmann_json::nlohmann_json)
 
 # `gondola describe` and the READMEs' parameter tables against the code.
 gondola_integration_test(describe_test TIMEOUT 60)

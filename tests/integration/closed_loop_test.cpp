@@ -63,14 +63,8 @@ TEST(SineScan, ElevationStepsLandInsideTheirTurnAround) {
   const double period_s = 2 * M_PI * std::sqrt(45.0 / 0.8);
   const double window_s = period_s / M_PI * std::acos(1.0 - 1.0 / 45.0);  // 3.17 s
   const auto& el = sine_scan()["el"];
-  ASSERT_GE(el["steps"].get<int>(), 5) << el.dump();  // the goto's, four up, then the way back down
+  ASSERT_GE(el["steps"].get<int>(), 4) << el.dump();  // four up, then the way back down
   for (const auto& step : el["step_list"]) {
-    // The scan's steps, from its command at 280 s: before it, the goto's 40 deg differs from the
-    // elevation held at start (the pointing solution's, off by its error) by a hair, a step too.
-    if (step["t_s"].get<double>() < 280.0) {
-      EXPECT_LT(std::abs(step["to_deg"].get<double>() - step["from_deg"].get<double>()), 0.005) << step.dump();
-      continue;
-    }
     EXPECT_NEAR(std::abs(step["to_deg"].get<double>() - step["from_deg"].get<double>()), 0.25, 1e-9);
     ASSERT_TRUE(step["settle_time_s"].is_number()) << step.dump();
     EXPECT_LT(step["settle_time_s"].get<double>(), window_s) << step.dump();
