@@ -25,6 +25,7 @@
   <connect from="plant.gyro_angles" to="pointing.gyro" stale_ms="100" latency_ticks="1"/>
   <connect from="plant.star_camera_0" to="pointing.star_camera_0" latency_ticks="1"/>
   <connect from="plant.star_camera_1" to="pointing.star_camera_1" latency_ticks="1"/>
+  <connect from="plant.dgps" to="pointing.dgps" latency_ticks="1"/>
   <connect from="plant.encoders" to="pointing.encoders" stale_ms="100" latency_ticks="1"/>
   <!-- observing modes -->
   <connect from="pointing.solution" to="modes.pointing"/>

@@ -4,7 +4,7 @@ gondola_component(gondola_sim SOURCES
   gondola_plant.cpp
   gondola_plant_parameters.cpp
   gyro_model.cpp
-  star_camera_model.cpp
+  fix_sensor_model.cpp
   plant_model.cpp
   reference_integrator.cpp
   state_nvector.cpp

@@ -40,6 +40,7 @@ void GondolaPlant::on_parameters_changed() {
   model_.constants = constants_from(s_);
   gyro_model_.configure(gyro_config());
   for (int camera = 0; camera < 2; ++camera) star_cameras_[camera].configure(star_camera_config(camera));
+  dgps_.configure(dgps_config());
   port_angle_ = starboard_angle_ = ActuatorAngle{};  // the geometry may have changed
   note(Discontinuity::state);  // the right-hand side changed, the contact functions may have
 }
@@ -55,6 +56,7 @@ void GondolaPlant::on_start() {
                                                                 : make_fast_integrator(model_, s_.fast_substeps);
   gyro_model_.configure(gyro_config());
   for (int camera = 0; camera < 2; ++camera) star_cameras_[camera].configure(star_camera_config(camera));
+  dgps_.configure(dgps_config());
   wind_rng_.reseed(static_cast<uint64_t>(s_.wind_seed));
   const ElevationGeometry& geometry = model_.constants.el.geometry;
   y_ = StateVector{};
@@ -147,6 +149,7 @@ void GondolaPlant::begin(const Tick& tick) {
   last_tick_ns_ = tick.time_ns;
   gyro_model_.start(tick.time_ns, y_[kAzimuth], y_[kGondolaRate]);
   for (auto& camera : star_cameras_) camera.start(tick.time_ns);
+  dgps_.start(tick.time_ns);
   note(Discontinuity::state);
   begun_ = true;
 }
@@ -271,7 +274,7 @@ void GondolaPlant::write_outputs(const Tick& tick) {
   gyro_msg_.roll_rate_dps(g.roll_dps);
   gyro_msg_.valid(true);
   gyro.write(gyro_msg_);
-  update_star_cameras(tick);
+  update_fix_sensors(tick);
 
   if (tick.time_ns >= readout_due_ns(readout_index_)) {
     write_readouts(tick);
@@ -290,16 +293,19 @@ void GondolaPlant::write_outputs(const Tick& tick) {
   el_backdrive_ticks_ += forces_.port.backdriving || forces_.starboard.backdriving;
 }
 
-void GondolaPlant::update_star_cameras(const Tick& tick) {
+void GondolaPlant::update_fix_sensors(const Tick& tick) {
+  const bool any_due = star_cameras_[0].due(tick.time_ns) || star_cameras_[1].due(tick.time_ns) || dgps_.due(tick.time_ns);
+  if (!any_due) return;
   double az_deg = std::fmod(y_[kAzimuth] * kDegPerRad, 360.0);
   if (az_deg < 0.0) az_deg += 360.0;
+  // The elevation is looked up only when a sensor is due (an acos per actuator).
+  const double el_deg =
+      0.5 * (angle_of(port_angle_, y_[kPortLength]).deg + angle_of(starboard_angle_, y_[kStarboardLength]).deg);
+  const double rate_dps = y_[kGondolaRate] * kDegPerRad;
   for (int camera = 0; camera < 2; ++camera) {
-    StarCameraModel& model = star_cameras_[camera];
-    if (!model.due(tick.time_ns)) continue;
-    const double el_deg = 0.5 * (angle_of(port_angle_, y_[kPortLength]).deg +
-                                 angle_of(starboard_angle_, y_[kStarboardLength]).deg);
-    if (!model.update(tick.time_ns, az_deg, el_deg, y_[kGondolaRate] * kDegPerRad)) continue;
-    const StarCameraReading& r = model.reading();
+    FixSensorModel& model = star_cameras_[camera];
+    if (!model.update(tick.time_ns, az_deg, el_deg, rate_dps)) continue;
+    const FixReading& r = model.reading();
     star_camera_msg_.camera(static_cast<uint8_t>(camera));
     star_camera_msg_.az_deg(r.az_deg);
     star_camera_msg_.el_deg(r.el_deg);
@@ -308,6 +314,15 @@ void GondolaPlant::update_star_cameras(const Tick& tick) {
     star_camera_msg_.exposures(r.exposures);
     star_camera_msg_.valid(r.valid);
     (camera == 0 ? star_camera_0 : star_camera_1).write(star_camera_msg_);
+  }
+  if (dgps_.update(tick.time_ns, az_deg, el_deg, rate_dps)) {
+    const FixReading& r = dgps_.reading();
+    dgps_msg_.az_deg(r.az_deg);
+    dgps_msg_.sigma_deg(dgps_.config().sigma_arcsec / 3600.0);
+    dgps_msg_.latency_s(dgps_.config().latency_s);
+    dgps_msg_.solutions(r.exposures);
+    dgps_msg_.valid(r.valid);
+    dgps.write(dgps_msg_);
   }
 }
 

@@ -18,7 +18,7 @@
 #include "sim/plant_integrator.hpp"
 #include "sim/plant_model.hpp"
 #include "sim/rng.hpp"
-#include "sim/star_camera_model.hpp"
+#include "sim/fix_sensor_model.hpp"
 
 namespace gondola::sim {
 
@@ -39,11 +39,12 @@ class GondolaPlant final : public Component {
   Output<msg::RwState> rw_state{*this, "rw_state"};
   Output<msg::PivotState> pivot_state{*this, "pivot_state"};
   Output<msg::ElevationEncoders> encoders{*this, "encoders"};
-  // The gyros integrated (at readout_rate_hz) and the two star cameras' solutions (when each
-  // delivers one): what the pointing solution (components/pointing/) builds on.
+  // The gyros integrated (at readout_rate_hz), the two star cameras' solutions and the DGPS
+  // azimuth (when each delivers one): what the pointing solution (components/pointing/) builds on.
   Output<msg::GyroAngles> gyro_angles{*this, "gyro_angles"};
   Output<msg::StarCameraSolution> star_camera_0{*this, "star_camera_0"};
   Output<msg::StarCameraSolution> star_camera_1{*this, "star_camera_1"};
+  Output<msg::AzimuthFix> dgps{*this, "dgps"};
   // The true az/el and rates, and the whole true state: truth outputs, which a flight component
   // may read only in a deployment declared ideal_knowledge (runtime/assembly.cpp checks).
   Output<msg::PointingSolution> pointing{*this, "pointing"};
@@ -87,6 +88,9 @@ class GondolaPlant final : public Component {
     bool star_camera_enabled[2];
     double star_camera_rate_hz, star_camera_latency_s, star_camera_sigma_arcsec, star_camera_max_rate_dps;
     int64_t star_camera_seed;
+    bool dgps_enabled;
+    double dgps_rate_hz, dgps_latency_s, dgps_sigma_deg;
+    int64_t dgps_seed;
     double el_anchor_mm, el_rocker_mm, el_phase_deg, el_retracted_mm, el_stroke_mm;
     double el_pulses_per_rev, el_gear_ratio, el_screw_rev_per_inch, el_max_pulse_hz;
     double el_unbalance_nm, el_static_friction_n, el_backdrive_damping_n_per_mm_s;
@@ -96,8 +100,9 @@ class GondolaPlant final : public Component {
   void declare_parameters();
   PlantConstants constants_from(const Settings& s) const;
   GyroConfig gyro_config() const;
-  StarCameraConfig star_camera_config(int camera) const;
-  void update_star_cameras(const Tick& tick);
+  FixSensorConfig star_camera_config(int camera) const;
+  FixSensorConfig dgps_config() const;
+  void update_fix_sensors(const Tick& tick);
 
   void begin(const Tick& tick);
   HeldInputs hold_inputs(const Tick& tick);
@@ -123,7 +128,8 @@ class GondolaPlant final : public Component {
   PlantModel model_;
   std::unique_ptr<PlantIntegrator> integrator_;
   GyroModel gyro_model_;
-  StarCameraModel star_cameras_[2];
+  FixSensorModel star_cameras_[2];
+  FixSensorModel dgps_;
   Random wind_rng_;
 
   StateVector y_{};
@@ -155,6 +161,7 @@ class GondolaPlant final : public Component {
   msg::ElevationEncoders encoders_msg_;
   msg::GyroAngles gyro_angles_msg_;
   msg::StarCameraSolution star_camera_msg_;
+  msg::AzimuthFix dgps_msg_;
   msg::PointingSolution pointing_msg_;
   msg::PlantTruth truth_msg_;
 };

@@ -205,6 +205,20 @@ void GondolaPlant::declare_parameters() {
   param(s.star_camera_seed, {.name = "star_camera_seed", .unit = "", .min = 0, .max = kSeedMax, .default_value = 3,
                              .commandable = C::no, .description = "seed of the star cameras' noise"});
 
+  // Differential GPS (estimates: docs/pointing.md).
+  param(s.dgps_enabled, {.name = "dgps_enabled", .default_value = true,
+                         .description = "the DGPS has lock and gives an azimuth (false: a dropout)"});
+  param(s.dgps_rate_hz, {.name = "dgps_rate_hz", .unit = "Hz", .min = 0.01, .max = 100, .default_value = 5,
+                         .commandable = C::no, .description = "DGPS azimuth solutions per second (estimate)"});
+  param(s.dgps_latency_s, {.name = "dgps_latency_s", .unit = "s", .min = 0, .max = 5, .default_value = 0.1,
+                           .commandable = C::no,
+                           .description = "from the instant a DGPS azimuth is for to its sample (estimate)"});
+  param(s.dgps_sigma_deg, {.name = "dgps_sigma_deg", .unit = "deg", .min = 0, .max = 10, .default_value = 0.1,
+                           .commandable = C::no,
+                           .description = "1-sigma of a DGPS azimuth (estimate for a baseline of a few metres)"});
+  param(s.dgps_seed, {.name = "dgps_seed", .unit = "", .min = 0, .max = kSeedMax, .default_value = 5,
+                      .commandable = C::no, .description = "seed of the DGPS noise"});
+
   param(s.readout_rate_hz, {.name = "readout_rate_hz", .unit = "Hz", .min = 1, .max = 13000, .default_value = 120,
                             .commandable = C::no, .description = "rate of rw_state, pivot_state, encoders, pointing"});
   param(s.truth_every_ticks, {.name = "truth_every_ticks", .unit = "ticks", .min = 1, .max = 1000000,
@@ -256,8 +270,8 @@ GyroConfig GondolaPlant::gyro_config() const {
   return g;
 }
 
-StarCameraConfig GondolaPlant::star_camera_config(int camera) const {
-  StarCameraConfig c;
+FixSensorConfig GondolaPlant::star_camera_config(int camera) const {
+  FixSensorConfig c;
   c.enabled = s_.star_camera_enabled[camera];
   c.rate_hz = s_.star_camera_rate_hz;
   c.phase_s = camera * 0.5 / s_.star_camera_rate_hz;
@@ -268,11 +282,29 @@ StarCameraConfig GondolaPlant::star_camera_config(int camera) const {
   return c;
 }
 
+FixSensorConfig GondolaPlant::dgps_config() const {
+  FixSensorConfig c;
+  c.enabled = s_.dgps_enabled;
+  c.rate_hz = s_.dgps_rate_hz;
+  c.latency_s = s_.dgps_latency_s;
+  c.sigma_arcsec = s_.dgps_sigma_deg * 3600.0;
+  c.sigma_on_sky = false;
+  c.max_rate_dps = 1e9;  // a heading needs no still image
+  c.seed = static_cast<uint64_t>(s_.dgps_seed);
+  return c;
+}
+
 bool GondolaPlant::check_parameters(Reason& reason) const {
   const Settings& s = s_;
   if (s.pivot_static_friction_nm < s.pivot_rolling_friction_nm) {
     format_text(reason, "pivot_static_friction_nm (%g) must be >= pivot_rolling_friction_nm (%g)",
                 s.pivot_static_friction_nm, s.pivot_rolling_friction_nm);
+    return false;
+  }
+  // Each fix sensor holds one measurement until it is delivered: it must arrive before the next.
+  if (s.star_camera_latency_s * s.star_camera_rate_hz > 1.0 || s.dgps_latency_s * s.dgps_rate_hz > 1.0) {
+    format_text(reason, "a star camera's or the DGPS's latency (%g s, %g s) must not exceed its period (1/%g Hz, 1/%g Hz)",
+                s.star_camera_latency_s, s.dgps_latency_s, s.star_camera_rate_hz, s.dgps_rate_hz);
     return false;
   }
   const double shortest = std::fabs(s.el_anchor_mm - s.el_rocker_mm), longest = s.el_anchor_mm + s.el_rocker_mm;

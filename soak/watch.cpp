@@ -77,7 +77,10 @@ void watch_topic(const WatchOptions& o, const WatchedTopic& w, LineWriter& out, 
       if (j.is_discarded()) continue;
       std::string key;
       for (const auto& k : w.key_fields)
-        if (const auto* v = field(j, k)) key += (key.empty() ? "" : "/") + (v->is_string() ? v->get<std::string>() : v->dump());
+        if (const auto* v = field(j, k)) {
+          if (!key.empty()) key += '/';
+          key += v->is_string() ? v->get<std::string>() : v->dump();
+        }
       nlohmann::json values = nlohmann::json::object();
       for (const auto& f : w.fields)
         if (const auto* v = field(j, f)) values[f] = *v;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "runtime/registry.hpp"
@@ -10,7 +11,10 @@ namespace gondola::pointing {
 namespace {
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr int64_t kNsPerS = 1'000'000'000;
-constexpr uint8_t kUsesGyros = 1, kUsesCamera0 = 2, kUsesCamera1 = 4, kUsesEncoders = 8;
+constexpr uint8_t kUsesGyros = 1, kUsesEncoders = 8;
+constexpr uint8_t kSourceBits[] = {2, 4, 16};  // star camera 0, star camera 1, DGPS
+constexpr const char* kSourceNames[] = {"star camera 0", "star camera 1", "DGPS"};
+constexpr double kNoElevation = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 PointingEstimator::PointingEstimator(std::string name) : Component(std::move(name)) {
@@ -42,8 +46,9 @@ PointingEstimator::PointingEstimator(std::string name) : Component(std::move(nam
                                .default_value = 6,
                                .description = "star camera fixes refused in a row after which the solution starts "
                                               "again from the next fix (the estimate, not the cameras, went wrong)"});
-  param(fix_stale_s_, {.name = "camera_in_use_s", .unit = "s", .min = 0.1, .max = 3600, .default_value = 5,
-                       .description = "a camera counts as in use for this long after its last accepted fix"});
+  param(fix_stale_s_, {.name = "fix_in_use_s", .unit = "s", .min = 0.1, .max = 3600, .default_value = 5,
+                       .description = "a star camera or the DGPS counts as in use for this long after its last "
+                                      "accepted fix"});
   ev_outlier_ = events().declare("star_camera_outlier", Severity::warning, 10 * kNsPerS);
   ev_gyro_restart_ = events().declare("gyro_restarted", Severity::warning);
   ev_no_gyro_ = events().declare("gyros_stale", Severity::warning, 10 * kNsPerS);
@@ -69,7 +74,7 @@ void PointingEstimator::on_start() {
   encoders_fresh_ = false;
   el_offset_deg_ = el_rate_dps_ = 0.0;
   el_offset_var_ = el_offset_sigma_deg_ * el_offset_sigma_deg_;
-  fix_seen_[0] = fix_seen_[1] = false;
+  for (bool& seen : fix_seen_) seen = false;
   history_size_ = history_next_ = 0;
   fixes_accepted_ = fixes_refused_ = fixes_too_late_ = invalid_frames_ = gyro_restarts_ = resets_ = 0;
   refused_in_a_row_ = 0;
@@ -79,12 +84,16 @@ void PointingEstimator::on_start() {
 void PointingEstimator::read_gyro() {
   if (!gyro.updated() || !gyro->valid()) return;
   const msg::GyroAngles& g = gyro.value();
+  // A broken sample is not integrated (a non-finite angle would poison the estimate for good).
+  if (!std::isfinite(g.yaw_angle_deg()) || !std::isfinite(g.integrated_s()) || !(g.sample_age_s() >= 0.0) ||
+      !(g.sample_age_s() < 1.0))
+    return;
   // The instant the integrated angle is for: its last sample, before the readout reached us.
   const int64_t t_ns = now_ns() - gyro.age_ns() - static_cast<int64_t>(std::llround(g.sample_age_s() * 1e9));
   // A gyro that counts from zero again (its process restarted) breaks the chain of increments:
   // what the filter knew of where it points no longer follows from the gyro.
   if (gyro_seen_ && (g.integrated_s() < last_integrated_s_ || g.samples() < last_samples_)) {
-    events().raise(ev_gyro_restart_, "gyro angles restarted (%.3f s after %.3f s): waiting for a star camera fix",
+    events().raise(ev_gyro_restart_, "gyro angles restarted (%.3f s after %.3f s): waiting for a star camera or DGPS fix",
                    g.integrated_s(), last_integrated_s_);
     ++gyro_restarts_;
     az_.reset();
@@ -151,19 +160,30 @@ const PointingEstimator::Past& PointingEstimator::oldest() const {
   return history_[(history_next_ + kHistory - history_size_) % kHistory];
 }
 
-void PointingEstimator::use_fix(const Input<msg::StarCameraSolution>& camera, int index) {
-  if (!camera.updated() || !camera->valid() || !gyro_seen_) return;
+void PointingEstimator::use_camera(const Input<msg::StarCameraSolution>& camera, int index) {
+  if (!camera.updated() || !camera->valid()) return;
   const msg::StarCameraSolution& c = camera.value();
-  if (!std::isfinite(c.az_deg()) || !std::isfinite(c.el_deg()) || !std::isfinite(c.latency_s()) ||
-      !(c.sigma_arcsec() >= 0.0) || !(c.latency_s() >= 0.0))
-    return;
-  const int64_t exposure_ns = now_ns() - camera.age_ns() - static_cast<int64_t>(std::llround(c.latency_s() * 1e9));
+  if (!std::isfinite(c.az_deg()) || !std::isfinite(c.el_deg()) || !(c.sigma_arcsec() >= 0.0)) return;
   // A fix no better than an arcsecond is not believed to be better (the filter's floor).
   const double sky_sigma_deg = std::max(c.sigma_arcsec(), 1.0) / 3600.0;
-  double az_sigma_deg = sky_sigma_deg / std::max(std::cos(c.el_deg() * kRadPerDeg), 1e-3);
+  use_fix({c.az_deg(), sky_sigma_deg / std::max(std::cos(c.el_deg() * kRadPerDeg), 1e-3), c.el_deg(), sky_sigma_deg,
+           c.latency_s(), camera.age_ns(), index});
+}
+
+void PointingEstimator::use_dgps() {
+  if (!dgps.updated() || !dgps->valid()) return;
+  const msg::AzimuthFix& d = dgps.value();
+  if (!std::isfinite(d.az_deg()) || !(d.sigma_deg() >= 0.0)) return;
+  use_fix({d.az_deg(), std::max(d.sigma_deg(), 1.0 / 3600.0), kNoElevation, 0.0, d.latency_s(), dgps.age_ns(), kDgps});
+}
+
+void PointingEstimator::use_fix(const Fix& f) {
+  if (!gyro_seen_ || !std::isfinite(f.latency_s) || !(f.latency_s >= 0.0)) return;
+  const int64_t exposure_ns = now_ns() - f.age_ns - static_cast<int64_t>(std::llround(f.latency_s * 1e9));
+  double az_sigma_deg = f.az_sigma_deg;
   Past then;
   if (!past_at(exposure_ns, then)) {
-    // Exposed before the first gyro angle reached us (the cameras and the gyros start together,
+    // Measured before the first gyro angle reached us (the sensors and the gyros start together,
     // and the first samples over DDS can be lost while the link forms): the first fix still
     // starts the filter, its sigma widened by how far the gondola may have turned in the gap.
     const double gap_s = history_size_ ? static_cast<double>(oldest().t_ns - exposure_ns) * 1e-9 : 1e9;
@@ -175,15 +195,15 @@ void PointingEstimator::use_fix(const Input<msg::StarCameraSolution>& camera, in
     az_sigma_deg = std::hypot(az_sigma_deg, (std::abs(rate_dps_) + kRestRateDps) * gap_s);
   }
   const double tau_s = static_cast<double>(gyro_time_ns_ - exposure_ns) * 1e-9;
-  const FixOutcome outcome = az_.fix(c.az_deg(), az_sigma_deg, tau_s, turned_deg_ - then.turned_deg);
+  const FixOutcome outcome = az_.fix(f.az_deg, az_sigma_deg, tau_s, turned_deg_ - then.turned_deg);
   if (outcome == FixOutcome::refused) {
     ++fixes_refused_;
-    events().raise(ev_outlier_, "star camera %d fix refused: %.4f deg from the estimate, %.1f sigma", index,
+    events().raise(ev_outlier_, "%s fix refused: %.4f deg from the estimate, %.1f sigma", kSourceNames[f.source],
                    az_.last_innovation_deg(), az_.last_innovation_deg() / az_.last_innovation_sigma_deg());
-    // One camera's outlier alternates with the other's good fixes; refusals in a row from both
-    // mean the estimate, not the cameras, went wrong (a gyro fault): start again from the next fix.
+    // One sensor's outlier alternates with the others' good fixes; refusals in a row from all of
+    // them mean the estimate, not the sensors, went wrong (a gyro fault): start again from the next fix.
     if (++refused_in_a_row_ >= reset_after_refused_) {
-      events().raise(ev_reset_, "%d star camera fixes in a row refused: the solution starts again from the next",
+      events().raise(ev_reset_, "%d fixes in a row refused: the solution starts again from the next",
                      refused_in_a_row_);
       ++resets_;
       refused_in_a_row_ = 0;
@@ -196,14 +216,14 @@ void PointingEstimator::use_fix(const Input<msg::StarCameraSolution>& camera, in
   if (outcome == FixOutcome::accepted && az_.last_innovation_sigma_deg() > 0.0)
     worst_innovation_sigma_ =
         std::max(worst_innovation_sigma_, std::abs(az_.last_innovation_deg()) / az_.last_innovation_sigma_deg());
-  last_fix_ns_[index] = exposure_ns;
-  fix_seen_[index] = true;
-  // The encoders' offset (prior 0, el_offset_sigma_deg): a scalar Kalman update on camera el
-  // minus the encoders' el at the exposure.
-  if (!encoders_fresh_) return;
-  const double r = sky_sigma_deg * sky_sigma_deg;
+  last_fix_ns_[f.source] = exposure_ns;
+  fix_seen_[f.source] = true;
+  // The encoders' offset (prior 0, el_offset_sigma_deg): a scalar Kalman update on the star
+  // camera's el minus the encoders' el at the exposure.
+  if (!encoders_fresh_ || !std::isfinite(f.el_deg)) return;
+  const double r = f.el_sigma_deg * f.el_sigma_deg;
   const double k = el_offset_var_ / (el_offset_var_ + r);
-  el_offset_deg_ += k * (c.el_deg() - then.el_encoders_deg - el_offset_deg_);
+  el_offset_deg_ += k * (f.el_deg - then.el_encoders_deg - el_offset_deg_);
   el_offset_var_ *= 1.0 - k;
 }
 
@@ -215,11 +235,12 @@ void PointingEstimator::publish() {
   if (encoders_fresh_) sensors |= kUsesEncoders;
   int64_t newest_fix_ns = 0;
   bool any_fix = false;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < kSources; ++i) {
     if (!fix_seen_[i]) continue;
+    if (static_cast<double>(now_ns() - last_fix_ns_[i]) * 1e-9 <= fix_stale_s_) sensors |= kSourceBits[i];
+    if (i == kDgps) continue;  // the age reported is the star cameras'
     if (!any_fix || last_fix_ns_[i] > newest_fix_ns) newest_fix_ns = last_fix_ns_[i];
     any_fix = true;
-    if (static_cast<double>(now_ns() - last_fix_ns_[i]) * 1e-9 <= fix_stale_s_) sensors |= i == 0 ? kUsesCamera0 : kUsesCamera1;
   }
   const double fix_age_s = any_fix ? static_cast<double>(now_ns() - newest_fix_ns) * 1e-9 : -1.0;
   if (fix_age_s > 60.0)
@@ -249,8 +270,9 @@ void PointingEstimator::publish() {
 void PointingEstimator::on_step(const Tick& tick) {
   read_encoders();
   read_gyro();
-  use_fix(star_camera_0, 0);
-  use_fix(star_camera_1, 1);
+  use_camera(star_camera_0, 0);
+  use_camera(star_camera_1, 1);
+  use_dgps();
   el_offset_var_ += el_offset_walk_deg_per_rt_h_ * el_offset_walk_deg_per_rt_h_ / 3600.0 *
                                           static_cast<double>(tick.period_ns) * 1e-9;
   publish();

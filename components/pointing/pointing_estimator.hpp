@@ -1,7 +1,7 @@
 #pragma once
 // PointingEstimator: the flight computer's pointing solution (docs/pointing.md). Each 120 Hz frame
 // it integrates the gyros' angle increments, corrects azimuth and the yaw gyro's bias with every
-// star camera fix (a Kalman filter, AzimuthFilter), takes elevation from the encoders with an
+// star camera and DGPS fix (a Kalman filter, AzimuthFilter), takes elevation from the encoders with an
 // offset the star cameras estimate, and publishes az/el, rates, uncertainties, the bias and the
 // sensors in use. Fixes are gated (an outlier is refused and counted); a stale sensor is not used;
 // without fresh gyros or encoders the solution says it is invalid, so the modes hold.
@@ -24,6 +24,7 @@ class PointingEstimator final : public Component {
   Input<msg::GyroAngles> gyro{*this, "gyro", 100'000'000};
   Input<msg::StarCameraSolution> star_camera_0{*this, "star_camera_0", 10'000'000'000};
   Input<msg::StarCameraSolution> star_camera_1{*this, "star_camera_1", 10'000'000'000};
+  Input<msg::AzimuthFix> dgps{*this, "dgps", 10'000'000'000};
   Input<msg::ElevationEncoders> encoders{*this, "encoders", 100'000'000};
   Output<msg::PointingSolution> solution{*this, "solution"};
 
@@ -51,7 +52,18 @@ class PointingEstimator final : public Component {
 
   void read_gyro();
   void read_encoders();
-  void use_fix(const Input<msg::StarCameraSolution>& camera, int index);
+  // An absolute fix of where the gondola pointed age_ns + latency_s ago, from one of the sources.
+  static constexpr int kDgps = 2, kSources = 3;  // star camera 0, star camera 1, DGPS
+  struct Fix {
+    double az_deg, az_sigma_deg;
+    double el_deg, el_sigma_deg;  // el_deg NaN: the sensor gives none
+    double latency_s;
+    int64_t age_ns;
+    int source;
+  };
+  void use_camera(const Input<msg::StarCameraSolution>& camera, int index);
+  void use_dgps();
+  void use_fix(const Fix& f);
   bool past_at(int64_t t_ns, Past& out) const;
   const Past& oldest() const;
   void publish();
@@ -78,8 +90,8 @@ class PointingEstimator final : public Component {
   double el_encoders_deg_ = 0.0, el_rate_dps_ = 0.0, el_offset_deg_ = 0.0, el_offset_var_ = 0.0;
   int64_t el_time_ns_ = 0;
   // Fixes.
-  int64_t last_fix_ns_[2] = {0, 0};
-  bool fix_seen_[2] = {false, false};
+  int64_t last_fix_ns_[kSources] = {};
+  bool fix_seen_[kSources] = {};
   std::array<Past, kHistory> history_{};
   size_t history_size_ = 0, history_next_ = 0;
 

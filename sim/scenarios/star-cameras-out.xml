@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
 <!-- A sensor failure in closed loop (docs/pointing.md): both star cameras give no solution for ten
-     minutes of a science scan, then come back. The pointing solution coasts on the gyros, its
-     uncertainty growing as the unobserved bias and the angle random walk say; the scan goes on;
-     the first fixes after the outage pull the solution back. -->
+     minutes of a science scan, then come back. The DGPS's azimuth keeps the solution within a
+     few tenths of an arcminute (its 0.1 deg fixes at 5 Hz, averaged by the filter with the gyros);
+     the scan goes on; the first star camera fixes after the outage bring it back to its usual. -->
 <scenario name="star-cameras-out" duration_s="1200">
   <description>The science scan of science-scan.xml for 20 minutes; both star cameras fail from 300 s to 900 s (no solution), then work again.</description>
   <param component="sky" name="start_utc_unix_s" value="1420186100"/>

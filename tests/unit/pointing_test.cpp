@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -113,6 +114,7 @@ class Estimator : public ::testing::Test {
   Output<msg::GyroAngles>& gyro = h.drive(pointing.gyro);
   Output<msg::StarCameraSolution>& camera0 = h.drive(pointing.star_camera_0);
   Output<msg::ElevationEncoders>& encoders = h.drive(pointing.encoders);
+  Output<msg::AzimuthFix>& dgps = h.drive(pointing.dgps);
   Input<msg::PointingSolution>& solution = h.watch(pointing.solution);
   std::vector<Tick> frames = hand::ticks(120, 120 * 30);
   size_t k = 0;
@@ -255,6 +257,49 @@ TEST_F(Estimator, FixesRefusedInARowRestartTheSolutionFromTheNextFix) {
   frame(true);
   EXPECT_TRUE(solution->valid());
   EXPECT_NEAR(solution->az_deg(), az0_deg, 1e-3) << "started again from the camera";
+}
+
+TEST_F(Estimator, TheDgpsAloneGivesAnAzimuthToItsOwnSigmaAndNoElevationOffset) {
+  for (int i = 0; i < 120 * 10; ++i) {
+    if (i % 24 == 0) {  // 5 Hz, exact, said to be 0.1 deg
+      h.at(frames[k]);
+      msg::AzimuthFix d;
+      d.az_deg(true_az(frames[k].time_s()));
+      d.sigma_deg(0.1);
+      d.latency_s(0.0);
+      d.valid(true);
+      dgps.write(d);
+    }
+    frame();
+  }
+  ASSERT_TRUE(solution->valid());
+  EXPECT_EQ(solution->sensors(), 1 | 8 | 16);
+  // Within its sigma of the truth (the gyro's 2 deg/h bias, still mostly unknown, drifts it).
+  EXPECT_NEAR(solution->az_deg(), az0_deg, 3.0 * solution->az_sigma_arcmin() / 60.0);
+  // 50 fixes of 6 arcmin against the gyros: well under the sigma of one.
+  EXPECT_LT(solution->az_sigma_arcmin(), 6.0 / 3.0);
+  EXPECT_NEAR(solution->el_deg(), 40.0, 1e-9) << "the DGPS says nothing of elevation";
+  EXPECT_LT(solution->star_camera_age_s(), 0.0) << "no star camera fix yet";
+}
+
+TEST_F(Estimator, ABrokenGyroSampleIsNotIntegrated) {
+  frame(true);
+  frame();
+  const double az = solution->az_deg();
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    h.at(frames[k]);
+    msg::GyroAngles g;
+    g.yaw_angle_deg(bad);
+    g.integrated_s(frames[k].time_s());
+    g.samples(k);
+    g.valid(true);
+    gyro.write(g);
+    pointing.step(frames[k++]);
+    EXPECT_TRUE(std::isfinite(solution->az_deg()));
+  }
+  frame();
+  EXPECT_TRUE(solution->valid());
+  EXPECT_NEAR(solution->az_deg(), az, 1e-4) << "the next good sample carries on from the last good one";
 }
 
 TEST_F(Estimator, ABrokenStarCameraSampleIsIgnored) {

@@ -1,18 +1,18 @@
-#include "sim/star_camera_model.hpp"
+#include "sim/fix_sensor_model.hpp"
 
 #include <cmath>
 #include <numbers>
 
 namespace gondola::sim {
 
-void StarCameraModel::start(int64_t t_ns) {
+void FixSensorModel::start(int64_t t_ns) {
   rng_.reseed(config_.seed);
   next_exposure_ns_ = t_ns + std::llround(config_.phase_s * 1e9);
   pending_ = false;
-  taken_ = delivered_ = StarCameraReading{};
+  taken_ = delivered_ = FixReading{};
 }
 
-bool StarCameraModel::update(int64_t t_ns, double az_deg, double el_deg, double az_rate_dps) {
+bool FixSensorModel::update(int64_t t_ns, double az_deg, double el_deg, double az_rate_dps) {
   bool delivered = false;
   if (pending_ && t_ns >= due_ns_) {
     delivered_ = taken_;
@@ -24,7 +24,7 @@ bool StarCameraModel::update(int64_t t_ns, double az_deg, double el_deg, double 
     taken_.valid = config_.enabled && std::abs(az_rate_dps) <= config_.max_rate_dps;
     if (taken_.valid) {
       const double sigma_deg = config_.sigma_arcsec / 3600.0;
-      const double cos_el = std::max(std::cos(el_deg * std::numbers::pi / 180.0), 1e-3);
+      const double cos_el = config_.sigma_on_sky ? std::max(std::cos(el_deg * std::numbers::pi / 180.0), 1e-3) : 1.0;
       double az = std::fmod(az_deg + sigma_deg / cos_el * rng_.normal(), 360.0);
       taken_.az_deg = az < 0.0 ? az + 360.0 : az;
       taken_.el_deg = el_deg + sigma_deg * rng_.normal();
