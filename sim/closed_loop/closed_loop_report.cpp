@@ -279,7 +279,7 @@ std::vector<std::string> draw_figures(const ClosedLoopScorer& scorer, const nloh
   // 5. The pointing solution against truth: its az error with its own 3-sigma, and the yaw gyro
   //    bias it estimates against the plant's (docs/pointing.md).
   if (std::any_of(tr.begin(), tr.end(), [](const TraceFrame& f) { return std::isfinite(f.pointing_az_err_arcmin); })) {
-    plot::Figure fig(2, 1, "Pointing solution (gyros + star cameras) against truth", 1400, 800);
+    plot::Figure fig(2, 1, "Pointing solution (gyros, star cameras, DGPS) against truth", 1400, 800);
     auto& top = fig.axes(0);
     top.ylabel = "az error [arcmin]";
     top.line("solution - truth", t, column(tr, [](const TraceFrame& f) { return f.pointing_az_err_arcmin; }))
