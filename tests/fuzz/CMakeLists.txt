@@ -40,12 +40,13 @@ target_link_libraries(fault_plan_fuzz PRIVATE LibXml2::LibXml2)
 
 # Scenario files (sim/closed_loop/scenario_file.cpp) checked against deploy/sim.xml's types.
 add_executable(scenario_fuzz scenario_fuzz.cpp ${PROJECT_SOURCE_DIR}/sim/closed_loop/scenario_file.cpp
-  ${PROJECT_SOURCE_DIR}/sim/closed_loop/scenario_player.cpp ${PROJECT_SOURCE_DIR}/sim/closed_loop/closed_loop_scorer.cpp)
+  ${PROJECT_SOURCE_DIR}/sim/closed_loop/scenario_player.cpp ${PROJECT_SOURCE_DIR}/sim/closed_loop/closed_loop_scorer.cpp
+  ${PROJECT_SOURCE_DIR}/sim/closed_loop/pointing_score.cpp)
 gondola_target_defaults(scenario_fuzz)
 target_compile_definitions(scenario_fuzz PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_options(scenario_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_libraries(scenario_fuzz PRIVATE gondola_sim gondola_azimuth gondola_modes gondola_pivot gondola_elevation
-  gondola_hwp gondola_sky_clock)
+  gondola_hwp gondola_sky_clock gondola_pointing)
 
 # Parameter sets and commands decoded on board (runtime/task.cpp, the components' command checks).
 add_executable(onboard_command_fuzz onboard_command_fuzz.cpp)

@@ -18,7 +18,7 @@
 // their libraries, not gondola_components, which would bring the DDS side (README.md).
 #define GONDOLA_FUZZ_TYPES(X)                                                                                   \
   X(GondolaPlant) X(ReactionWheelLoop) X(ClosedLoopScorer) X(SkyClock) X(ScenarioPlayer) X(ObservingModes) \
-  X(HalfWavePlate) X(PivotLoop) X(ElevationDrive)
+  X(HalfWavePlate) X(PivotLoop) X(ElevationDrive) X(PointingEstimator)
 #define GONDOLA_FUZZ_DECLARE(Type) extern "C" void gondola_component_anchor_##Type();
 #define GONDOLA_FUZZ_CALL(Type) gondola_component_anchor_##Type();
 GONDOLA_FUZZ_TYPES(GONDOLA_FUZZ_DECLARE)
