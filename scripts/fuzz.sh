@@ -12,7 +12,7 @@ step() { echo "fuzz: $*" >&2; }
 
 CC=clang-14 CXX=clang++-14 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" \
   -DGONDOLA_FUZZ=ON -DGONDOLA_BENCHMARKS=OFF > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
-targets=(iso8601_fuzz deployment_fuzz fault_plan_fuzz scenario_fuzz onboard_command_fuzz)
+targets=(iso8601_fuzz deployment_fuzz fault_plan_fuzz scenario_fuzz onboard_command_fuzz pointing_fuzz)
 step "building ${targets[*]} with clang-14 ..."
 cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 
@@ -22,12 +22,14 @@ declare -A seeds=(
   [fault_plan_fuzz]="$here/deploy/faults"
   [scenario_fuzz]="$here/sim/scenarios $here/tests/data/broken-scenarios"
   [onboard_command_fuzz]=""  # its input is a byte-driven program (FuzzedDataProvider): no files to seed it
+  [pointing_fuzz]=""         # likewise
 )
 # An input of the on-board target is a program of commands and runs of 120 Hz frames, tens of ms
 # each under ASan: with len_control=0 libFuzzer tries inputs up to 512 bytes from the start,
 # instead of growing its length limit from 4 bytes over many thousands of runs.
 declare -A options=(
   [onboard_command_fuzz]="-max_len=512 -len_control=0"
+  [pointing_fuzz]="-max_len=2048 -len_control=0"
 )
 mkdir -p "$here/tests/fuzz/crashes"
 export ASAN_OPTIONS="detect_leaks=0:new_delete_type_mismatch=0"

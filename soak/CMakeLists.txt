@@ -4,6 +4,7 @@ add_library(gondola_soak STATIC
   analysis.cpp
   fault_plan.cpp
   figure.cpp
+  host_stall_probe.cpp
   rogue.cpp
   signals.cpp
   soak_run.cpp

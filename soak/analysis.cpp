@@ -330,7 +330,7 @@ json analyse(const SoakInputs& in) {
   if (lost_outside_n > 0) failures.push_back(std::to_string(lost_outside_n) + " reliable samples lost outside the faults' windows");
 
   // Warnings and fatal events outside the windows.
-  json unexpected = json::array();
+  json unexpected = json::array(), during_host_stalls = json::array();
   std::size_t events_inside = 0;
   for (int side = 0; side < 2; ++side)
     for (const Line* l : cx.timeline.of(kEventsTopic, side)) {
@@ -339,7 +339,18 @@ json analyse(const SoakInputs& in) {
         json e = l->values;
         e["t_s"] = l->t;
         e["component"] = l->key;
-        unexpected.push_back(e);
+        // The machine stalled every process at that moment (the probe beside them saw it): the
+        // host's doing, reported apart with the stall, not the software's.
+        const json* stall = nullptr;
+        for (const auto& h : in.host_stalls)
+          if (l->t >= h["from_s"].get<double>() - kHostStallBeforeS && l->t <= h["to_s"].get<double>() + kHostStallAfterS)
+            stall = &h;
+        if (stall) {
+          e["host_stall"] = *stall;
+          during_host_stalls.push_back(e);
+        } else {
+          unexpected.push_back(e);
+        }
       } else {
         ++events_inside;
       }
@@ -400,6 +411,8 @@ json analyse(const SoakInputs& in) {
                  {"reliable_lost_inside_windows", lost_inside_n},
                  {"reliable_losses_outside", lost_outside},
                  {"unexpected_events", unexpected},
+                 {"host_stalls", in.host_stalls},
+                 {"events_during_host_stalls", during_host_stalls},
                  {"events_inside_windows", events_inside},
                  {"processes", processes},
                  {"memory", memory},
@@ -447,6 +460,15 @@ std::string summary_text(const json& r) {
                 r["reliable_lost_inside_windows"].get<unsigned long long>(), r["unexpected_events"].size(),
                 r["worst_rss_growth"].get<double>() * 100);
   out += line;
+  if (r.contains("host_stalls")) {
+    double longest_ms = 0;
+    for (const auto& h : r["host_stalls"]) longest_ms = std::max(longest_ms, h["ms"].get<double>());
+    std::snprintf(line, sizeof line,
+                  "host stalls seen beside the processes %zu (longest %.0f ms); events during them %zu (the host's, "
+                  "not counted above)\n",
+                  r["host_stalls"].size(), longest_ms, r.value("events_during_host_stalls", json::array()).size());
+    out += line;
+  }
   for (const auto& f : r["failures"]) out += "FAILED: " + f.get<std::string>() + "\n";
   out += r["passed"].get<bool>() ? "soak: every gate held\n" : "soak: a gate failed\n";
   return out;

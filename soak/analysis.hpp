@@ -22,6 +22,8 @@ inline constexpr double kRateWindowS = 10.0;   // the RMS is taken over the scan
 inline constexpr double kRssGrowthMax = 0.05;
 inline constexpr double kStartupS = 20.0;      // the start: discovery, the first command, the first half-scan
 inline constexpr double kWindowAfterS = 5.0;   // a fault's window ends this long after its recovery
+// An event this close to a stall of the host (before it, or after its end) is the host's doing.
+inline constexpr double kHostStallBeforeS = 0.5, kHostStallAfterS = 1.5;
 
 struct SoakInputs {
   const DeploymentSpec* spec = nullptr;
@@ -32,6 +34,7 @@ struct SoakInputs {
   std::map<std::string, int> side_of_process;
   std::map<std::string, nlohmann::json> launches;  // host -> its launcher's report
   nlohmann::json rss;        // [{t_s, process, pid, rss_kib}]
+  nlohmann::json host_stalls = nlohmann::json::array();  // HostStallProbe::stalls(): the machine stalled
   double scan_period_s = 47;
 };
 

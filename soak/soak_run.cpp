@@ -26,6 +26,7 @@
 #include "sim/closed_loop/scenario_file.hpp"
 #include "soak/analysis.hpp"
 #include "soak/fault_plan.hpp"
+#include "soak/host_stall_probe.hpp"
 #include "soak/figure.hpp"
 #include "soak/rogue.hpp"
 #include "soak/signals.hpp"
@@ -376,6 +377,7 @@ nlohmann::json run_soak(const SoakOptions& o) {
   std::vector<std::string> names;
   for (const auto& p : run.spec.processes) names.push_back(p.name);
   RssSampler rss(names, o.domain, run.t0);
+  HostStallProbe host(run.t0);
 
   // This process is the ground from here on: its commands leave from the second host.
   hosts.enter(1);
@@ -400,12 +402,14 @@ nlohmann::json run_soak(const SoakOptions& o) {
   for (auto& l : launchers) l->wait_for(std::max(0.0, run.t0 + o.duration_s - now_s()) + 60);
   for (auto& w : watchers) w->wait_for(15);
   rss.stop();
+  host.stop();
 
   // What the analysis reads besides the watchers' lines and launchers' reports, kept so that
   // `gondola soak analyse DIR` can read it again.
   nlohmann::json log = {{"deployment", o.deployment_file}, {"faults_file", o.faults_file}, {"scenario", o.scenario},
                         {"dds_domain", o.domain}, {"duration_s", o.duration_s}, {"t0", run.t0},
-                        {"faults", records}, {"rss", rss.samples()}, {"hosts", host_names},
+                        {"faults", records}, {"rss", rss.samples()}, {"host_stalls", host.stalls()},
+                        {"hosts", host_names},
                         {"scan_period_s", scan_period_s(run.scenario)}};
   process::write_json(o.out_dir, "soak-log.json", log);
   nlohmann::json report = analyse_soak_dir(o.out_dir, *o.registry);
@@ -422,6 +426,7 @@ nlohmann::json analyse_soak_dir(const std::string& dir, const Registry& registry
   in.duration_s = log["duration_s"].get<double>();
   in.faults = log["faults"];
   in.rss = log["rss"];
+  in.host_stalls = log.value("host_stalls", nlohmann::json::array());
   in.scan_period_s = log["scan_period_s"].get<double>();
   for (int side = 0; side < 2; ++side) in.watch[side] = read_lines(dir + "/watch-" + std::to_string(side) + ".jsonl");
   const auto hosts = log["hosts"].get<std::vector<std::string>>();

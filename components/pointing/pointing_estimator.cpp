@@ -72,6 +72,7 @@ void PointingEstimator::on_start() {
   gyro_seen_ = false;
   turned_deg_ = rate_dps_ = 0.0;
   encoders_fresh_ = false;
+  el_time_ns_ = 0;
   el_offset_deg_ = el_rate_dps_ = 0.0;
   el_offset_var_ = el_offset_sigma_deg_ * el_offset_sigma_deg_;
   for (bool& seen : fix_seen_) seen = false;
@@ -86,13 +87,15 @@ void PointingEstimator::read_gyro() {
   const msg::GyroAngles& g = gyro.value();
   // A broken sample is not integrated (a non-finite angle would poison the estimate for good).
   if (!std::isfinite(g.yaw_angle_deg()) || !std::isfinite(g.integrated_s()) || !(g.sample_age_s() >= 0.0) ||
-      !(g.sample_age_s() < 1.0))
+      !(g.sample_age_s() <= kLongestSampleAgeS))
     return;
   // The instant the integrated angle is for: its last sample, before the readout reached us.
   const int64_t t_ns = now_ns() - gyro.age_ns() - static_cast<int64_t>(std::llround(g.sample_age_s() * 1e9));
-  // A gyro that counts from zero again (its process restarted) breaks the chain of increments:
-  // what the filter knew of where it points no longer follows from the gyro.
-  if (gyro_seen_ && (g.integrated_s() < last_integrated_s_ || g.samples() < last_samples_)) {
+  // A gyro that counts from zero again (its process restarted), or whose count jumps by more than
+  // any gap it could have bridged, breaks the chain of increments: what the filter knew of where
+  // it points no longer follows from the gyro.
+  if (gyro_seen_ && (g.integrated_s() < last_integrated_s_ || g.samples() < last_samples_ ||
+                     g.integrated_s() - last_integrated_s_ > kLongestGyroGapS)) {
     events().raise(ev_gyro_restart_, "gyro angles restarted (%.3f s after %.3f s): waiting for a star camera or DGPS fix",
                    g.integrated_s(), last_integrated_s_);
     ++gyro_restarts_;
@@ -104,6 +107,8 @@ void PointingEstimator::read_gyro() {
     const double dt_s = g.integrated_s() - last_integrated_s_;
     if (dt_s > 0.0) {
       const double turned = (g.yaw_angle_deg() - last_angle_deg_) - earth_yaw_dps_ * dt_s;
+      // Faster than any gyro reads: a broken sample, skipped; the next good one covers its interval.
+      if (!(std::abs(turned) <= kFastestGyroRateDps * dt_s)) return;
       az_.propagate(turned, dt_s);
       turned_deg_ += turned;
       rate_dps_ = turned / dt_s - az_.bias_dps();
@@ -122,8 +127,9 @@ void PointingEstimator::read_gyro() {
 }
 
 void PointingEstimator::read_encoders() {
-  encoders_fresh_ = encoders.has_value() && !encoders.stale() && std::isfinite(encoders->port_deg()) &&
-                    std::isfinite(encoders->starboard_deg());
+  // An angle no encoder can read (beyond a turn, or not a number) is a broken sample.
+  encoders_fresh_ = encoders.has_value() && !encoders.stale() && std::abs(encoders->port_deg()) <= 360.0 &&
+                    std::abs(encoders->starboard_deg()) <= 360.0;
   if (!encoders_fresh_ || !encoders.updated()) return;
   const double el = 0.5 * (encoders->port_deg() + encoders->starboard_deg());
   const int64_t t_ns = now_ns() - encoders.age_ns();
@@ -178,7 +184,11 @@ void PointingEstimator::use_dgps() {
 }
 
 void PointingEstimator::use_fix(const Fix& f) {
-  if (!gyro_seen_ || !std::isfinite(f.latency_s) || !(f.latency_s >= 0.0)) return;
+  // A latency beyond the history could not be used anyway (and would overflow the arithmetic); a
+  // fix said to be worse than kWorstUsefulSigmaDeg tells nothing (and an infinite one would
+  // poison the covariance).
+  if (!gyro_seen_ || !(f.latency_s >= 0.0) || !(f.latency_s <= kLongestSampleAgeS)) return;
+  if (!(f.az_sigma_deg <= kWorstUsefulSigmaDeg) || !(f.el_sigma_deg <= kWorstUsefulSigmaDeg)) return;
   const int64_t exposure_ns = now_ns() - f.age_ns - static_cast<int64_t>(std::llround(f.latency_s * 1e9));
   double az_sigma_deg = f.az_sigma_deg;
   Past then;

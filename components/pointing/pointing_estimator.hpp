@@ -49,6 +49,11 @@ class PointingEstimator final : public Component {
   // to have turned meanwhile by up to its rate then plus kRestRateDps.
   static constexpr double kLongestGapBeforeHistoryS = 2.0;
   static constexpr double kRestRateDps = 0.01;
+  // A gyro sample's age, or a fix's latency, beyond this is a broken sample (the history is 4.3 s).
+  static constexpr double kLongestSampleAgeS = 4.0;
+  static constexpr double kWorstUsefulSigmaDeg = 10.0;
+  static constexpr double kLongestGyroGapS = 10.0;  // gyros silent longer than this: start again
+  static constexpr double kFastestGyroRateDps = 1000.0;  // beyond any gyro's range
 
   void read_gyro();
   void read_encoders();

@@ -53,3 +53,10 @@ add_executable(onboard_command_fuzz onboard_command_fuzz.cpp)
 gondola_target_defaults(onboard_command_fuzz)
 target_link_options(onboard_command_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_libraries(onboard_command_fuzz PRIVATE gondola_azimuth gondola_modes gondola_pivot gondola_elevation)
+
+# The pointing solution fed by broken or hostile sensors (components/pointing/): a valid solution
+# is always finite.
+add_executable(pointing_fuzz pointing_fuzz.cpp)
+gondola_target_defaults(pointing_fuzz)
+target_link_options(pointing_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_libraries(pointing_fuzz PRIVATE gondola_pointing)

@@ -302,6 +302,69 @@ TEST_F(Estimator, ABrokenGyroSampleIsNotIntegrated) {
   EXPECT_NEAR(solution->az_deg(), az, 1e-4) << "the next good sample carries on from the last good one";
 }
 
+// Found by tests/fuzz/pointing_fuzz.cpp: each of these once put an infinity or a NaN into a
+// solution marked valid.
+TEST_F(Estimator, AFixSaidToBeWorseThanTenDegreesIsNotUsed) {
+  frame();
+  h.at(frames[k]);
+  msg::StarCameraSolution c;
+  c.az_deg(100.0);
+  c.el_deg(40.0);
+  c.sigma_arcsec(1e308);  // its sigma would make the covariance infinite
+  c.valid(true);
+  camera0.write(c);
+  frame();
+  EXPECT_FALSE(solution->valid());
+  frame(true);
+  EXPECT_TRUE(solution->valid());
+  EXPECT_TRUE(std::isfinite(solution->az_sigma_arcmin()));
+}
+
+TEST_F(Estimator, EncodersReadingBeyondATurnAreBrokenAndTheSolutionSaysSo) {
+  frame(true);
+  ASSERT_TRUE(solution->valid());
+  h.at(frames[k]);
+  msg::ElevationEncoders e;
+  e.port_deg(1e300);
+  e.starboard_deg(40.0);
+  encoders.write(e);
+  pointing.step(frames[k++]);
+  EXPECT_FALSE(solution->valid());
+  EXPECT_TRUE(std::isfinite(solution->el_rate_dps()));
+}
+
+TEST_F(Estimator, AGyroSampleFasterThanAnyGyroReadsIsSkipped) {
+  frame(true);
+  frame();
+  const double az = solution->az_deg();
+  h.at(frames[k]);
+  msg::GyroAngles g;
+  g.yaw_angle_deg(1e300);
+  g.integrated_s(frames[k].time_s());
+  g.samples(k);
+  g.valid(true);
+  gyro.write(g);
+  pointing.step(frames[k++]);
+  frame();
+  EXPECT_TRUE(solution->valid());
+  EXPECT_NEAR(solution->az_deg(), az, 1e-4);
+  EXPECT_TRUE(std::isfinite(solution->az_rate_dps()));
+}
+
+TEST_F(Estimator, AGyroCountThatJumpsFurtherThanAnyGapRestartsTheSolution) {
+  frame(true);
+  ASSERT_TRUE(solution->valid());
+  h.at(frames[k]);
+  msg::GyroAngles g;
+  g.integrated_s(1e6);
+  g.samples(k + 1);
+  g.valid(true);
+  gyro.write(g);
+  pointing.step(frames[k++]);
+  EXPECT_FALSE(solution->valid());
+  EXPECT_EQ(total_of(pointing.events(), "gyro_restarted"), 1u);
+}
+
 TEST_F(Estimator, ABrokenStarCameraSampleIsIgnored) {
   frame(true);
   const double az = solution->az_deg();

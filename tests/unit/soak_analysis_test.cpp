@@ -115,6 +115,27 @@ TEST(SoakAnalysis, AWarningOrAReliableLossOutsideTheWindowsFailsTheGates) {
   EXPECT_FALSE(r["passed"].get<bool>());
 }
 
+// A warning raised just after the machine itself stalled (the probe beside the processes woke
+// 60 ms late then) is the host's: listed with that stall, not a gate failure; one without such a
+// stall still fails.
+TEST(SoakAnalysis, AWarningDuringAStallOfTheHostIsTheHostsAndOneWithoutStillFails) {
+  Soak s;
+  s.line(1, 70, "gondola/events", "modes", "sample", {{"severity", 2}, {"key", "pointing_stale"}, {"text", "x"}, {"count", 1}});
+  s.in.host_stalls = json::array({{{"cpu", 0}, {"kind", "late wake-up"}, {"from_s", 69.9}, {"to_s", 69.96}, {"ms", 59.0}}});
+  json r = analyse(s.in);
+  EXPECT_EQ(r["unexpected_events"].size(), 0u);
+  ASSERT_EQ(r["events_during_host_stalls"].size(), 1u);
+  EXPECT_EQ(r["events_during_host_stalls"][0]["host_stall"]["ms"].get<double>(), 59.0);
+  EXPECT_TRUE(r["passed"].get<bool>()) << r["failures"].dump();
+  EXPECT_THAT(summary_text(r), HasSubstr("host stalls seen beside the processes 1 (longest 59 ms); events during them 1"));
+  // The same stall 10 s earlier explains nothing.
+  s.in.host_stalls[0]["from_s"] = 59.9;
+  s.in.host_stalls[0]["to_s"] = 59.96;
+  r = analyse(s.in);
+  EXPECT_EQ(r["unexpected_events"].size(), 1u);
+  EXPECT_FALSE(r["passed"].get<bool>());
+}
+
 TEST(SoakAnalysis, AProcessThatEndsWithoutBeingKilledFailsTheGate) {
   Soak s;
   s.in.launches["fc"] = Soak::launch({{"pcm", 1}});
