@@ -24,6 +24,7 @@
 #include "runtime/process/child_process.hpp"
 #include "runtime/process/deployment_check.hpp"
 #include "runtime/registry.hpp"
+#include "runtime/xml_reader.hpp"
 #include "sim/closed_loop/scenario_file.hpp"
 
 extern char** environ;
@@ -154,9 +155,11 @@ std::string verdict(const Row& r) {
   return why.empty() ? "meets both bars" : why;
 }
 
-void write_outputs(const fs::path& out, const std::string& scenario, const std::vector<Axis>& axes,
-                   const std::vector<Case>& cases) {
-  std::ofstream md(out / "sweep.md"), csv(out / "sweep.csv");
+// Writes DIR/sweep.md, .csv, .json and .png; returns the markdown table.
+std::string write_outputs(const fs::path& out, const std::string& scenario, const std::vector<Axis>& axes,
+                          const std::vector<Case>& cases) {
+  std::ostringstream md;
+  std::ofstream csv(out / "sweep.csv");
   md << "Sweep of `" << scenario << "` (gondola sweep; bars: az rate error < 0.02 deg/s RMS over the scored scan "
      << "frames, pointing error of the solution < 1 arcmin RMS).\n\n| case |";
   csv << "case";
@@ -229,6 +232,8 @@ void write_outputs(const fs::path& out, const std::string& scenario, const std::
   bottom.points("max", x, point_max);
   bottom.hline(kPointingBarArcmin, "bar 1 arcmin RMS", plot::Color::red());
   fig.save_png((out / "sweep.png").string());
+  std::ofstream(out / "sweep.md") << md.str();
+  return md.str();
 }
 
 }  // namespace
@@ -262,8 +267,7 @@ int cmd_sweep(const std::vector<std::string>& argv_in) {
       if (!p.at_s && p.component == a.component && p.name == a.name)
         throw cli::UsageError("--param " + a.label() + ": " + p.where.str() + " sets it already; sweep a parameter " +
                               "the scenario leaves alone, or a copy of the scenario without that line");
-  std::ifstream in(scenario_path);
-  const std::string base_text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string base_text = read_text_file(scenario_path, "scenario");
 
   std::vector<Case> cases(1);
   for (const auto& a : axes) {
@@ -339,9 +343,7 @@ int cmd_sweep(const std::vector<std::string>& argv_in) {
                  done, cases.size(), values.c_str(), process::exit_text(status).c_str(),
                  fmt("%.4f", r.rate_err_dps).c_str(), fmt("%.3f", r.pointing_az_arcmin).c_str(), c.wall_s);
   }
-  write_outputs(out, args.positional()[0], axes, cases);
-  std::ifstream md(out / "sweep.md");
-  std::printf("%s", std::string((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>()).c_str());
+  std::printf("%s", write_outputs(out, args.positional()[0], axes, cases).c_str());
   std::fprintf(stderr, "sweep: table %s/sweep.md (and .csv, .json), figure %s/sweep.png\n", out.c_str(), out.c_str());
   for (const Case& c : cases)
     if (!WIFEXITED(c.status) || WEXITSTATUS(c.status) != 0) return 1;

@@ -1,7 +1,9 @@
 #include "sim/fix_sensor_model.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "sky/angles.hpp"
 
 namespace gondola::sim {
 
@@ -24,9 +26,8 @@ bool FixSensorModel::update(int64_t t_ns, double az_deg, double el_deg, double a
     taken_.valid = config_.enabled && std::abs(az_rate_dps) <= config_.max_rate_dps;
     if (taken_.valid) {
       const double sigma_deg = config_.sigma_arcsec / 3600.0;
-      const double cos_el = config_.sigma_on_sky ? std::max(std::cos(el_deg * std::numbers::pi / 180.0), 1e-3) : 1.0;
-      double az = std::fmod(az_deg + sigma_deg / cos_el * rng_.normal(), 360.0);
-      taken_.az_deg = az < 0.0 ? az + 360.0 : az;
+      const double cos_el = config_.sigma_on_sky ? std::max(std::cos(sky::rad_of(el_deg)), 1e-3) : 1.0;
+      taken_.az_deg = sky::wrap_360(az_deg + sigma_deg / cos_el * rng_.normal());
       taken_.el_deg = el_deg + sigma_deg * rng_.normal();
     }
     due_ns_ = t_ns + std::llround(config_.latency_s * 1e9);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include "runtime/registry.hpp"
+#include "sky/angles.hpp"
 
 namespace gondola::sim {
 namespace {
@@ -38,9 +39,7 @@ GondolaPlant::~GondolaPlant() = default;
 
 void GondolaPlant::on_parameters_changed() {
   model_.constants = constants_from(s_);
-  gyro_model_.configure(gyro_config());
-  for (int camera = 0; camera < 2; ++camera) star_cameras_[camera].configure(star_camera_config(camera));
-  dgps_.configure(dgps_config());
+  configure_sensors();
   port_angle_ = starboard_angle_ = ActuatorAngle{};  // the geometry may have changed
   note(Discontinuity::state);  // the right-hand side changed, the contact functions may have
 }
@@ -54,9 +53,7 @@ void GondolaPlant::on_start() {
   model_.contact = PivotContact::stuck;
   integrator_ = s_.integrator == PlantIntegratorKind::reference ? make_reference_integrator(model_, s_.reference_rtol)
                                                                 : make_fast_integrator(model_, s_.fast_substeps);
-  gyro_model_.configure(gyro_config());
-  for (int camera = 0; camera < 2; ++camera) star_cameras_[camera].configure(star_camera_config(camera));
-  dgps_.configure(dgps_config());
+  configure_sensors();
   wind_rng_.reseed(static_cast<uint64_t>(s_.wind_seed));
   const ElevationGeometry& geometry = model_.constants.el.geometry;
   y_ = StateVector{};
@@ -293,11 +290,16 @@ void GondolaPlant::write_outputs(const Tick& tick) {
   el_backdrive_ticks_ += forces_.port.backdriving || forces_.starboard.backdriving;
 }
 
+void GondolaPlant::configure_sensors() {
+  gyro_model_.configure(gyro_config());
+  for (int camera = 0; camera < 2; ++camera) star_cameras_[camera].configure(star_camera_config(camera));
+  dgps_.configure(dgps_config());
+}
+
 void GondolaPlant::update_fix_sensors(const Tick& tick) {
   const bool any_due = star_cameras_[0].due(tick.time_ns) || star_cameras_[1].due(tick.time_ns) || dgps_.due(tick.time_ns);
   if (!any_due) return;
-  double az_deg = std::fmod(y_[kAzimuth] * kDegPerRad, 360.0);
-  if (az_deg < 0.0) az_deg += 360.0;
+  const double az_deg = sky::wrap_360(y_[kAzimuth] * kDegPerRad);
   // The elevation is looked up only when a sensor is due (an acos per actuator).
   const double el_deg =
       0.5 * (angle_of(port_angle_, y_[kPortLength]).deg + angle_of(starboard_angle_, y_[kStarboardLength]).deg);

@@ -102,6 +102,7 @@ class GondolaPlant final : public Component {
   GyroConfig gyro_config() const;
   FixSensorConfig star_camera_config(int camera) const;
   FixSensorConfig dgps_config() const;
+  void configure_sensors();  // from the parameters: the gyros, the star cameras, the DGPS
   void update_fix_sensors(const Tick& tick);
 
   void begin(const Tick& tick);

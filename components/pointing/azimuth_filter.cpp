@@ -2,18 +2,14 @@
 
 #include <cmath>
 
+#include "sky/angles.hpp"
+
 namespace gondola::pointing {
-namespace {
-double wrap_180(double deg) {
-  deg = std::fmod(deg + 180.0, 360.0);
-  return (deg < 0.0 ? deg + 360.0 : deg) - 180.0;
-}
-}  // namespace
 
 void AzimuthFilter::propagate(double turned_deg, double dt_s) {
   if (!initialized_ || !(dt_s > 0.0)) return;
   // az' = az + turned - b dt; b' = b (a random walk).
-  x_(0) = std::fmod(x_(0) + turned_deg - x_(1) * dt_s, 360.0);  // fixes compare modulo 360
+  x_(0) = sky::wrap_360(x_(0) + turned_deg - x_(1) * dt_s);  // fixes compare modulo 360
   Eigen::Matrix2d f;
   f << 1.0, -dt_s, 0.0, 1.0;
   const double q_az = model_.gyro_arw_deg_per_rt_s * model_.gyro_arw_deg_per_rt_s * dt_s;
@@ -36,7 +32,7 @@ FixOutcome AzimuthFilter::fix(double az_deg, double sigma_deg, double tau_s, dou
   const double predicted = x_(0) - turned_since_deg + x_(1) * tau_s;
   const Eigen::RowVector2d h(1.0, tau_s);
   const double s = (h * p_ * h.transpose())(0, 0) + sigma_deg * sigma_deg;
-  innovation_deg_ = wrap_180(az_deg - predicted);
+  innovation_deg_ = sky::wrap_180(az_deg - predicted);
   innovation_sigma_deg_ = std::sqrt(s);
   if (innovation_deg_ * innovation_deg_ > model_.gate_sigma * model_.gate_sigma * s) return FixOutcome::refused;
   const Eigen::Vector2d k = p_ * h.transpose() / s;
@@ -47,10 +43,7 @@ FixOutcome AzimuthFilter::fix(double az_deg, double sigma_deg, double tau_s, dou
   return FixOutcome::accepted;
 }
 
-double AzimuthFilter::az_deg() const {
-  const double az = std::fmod(x_(0), 360.0);
-  return az < 0.0 ? az + 360.0 : az;
-}
+double AzimuthFilter::az_deg() const { return sky::wrap_360(x_(0)); }
 double AzimuthFilter::az_sigma_deg() const { return std::sqrt(p_(0, 0)); }
 double AzimuthFilter::bias_sigma_dps() const { return std::sqrt(p_(1, 1)); }
 

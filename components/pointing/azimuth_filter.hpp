@@ -41,7 +41,7 @@ class AzimuthFilter {
  private:
   AzimuthFilterModel model_;
   bool initialized_ = false;
-  Eigen::Vector2d x_ = Eigen::Vector2d::Zero();  // az unwrapped (deg), bias (deg/s)
+  Eigen::Vector2d x_ = Eigen::Vector2d::Zero();  // az (deg, kept in [0, 360)), bias (deg/s)
   Eigen::Matrix2d p_ = Eigen::Matrix2d::Zero();
   double innovation_deg_ = 0.0, innovation_sigma_deg_ = 0.0;
 };

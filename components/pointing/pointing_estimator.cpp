@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "runtime/registry.hpp"
+#include "sky/angles.hpp"
 
 namespace gondola::pointing {
 namespace {
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr int64_t kNsPerS = 1'000'000'000;
 constexpr uint8_t kUsesGyros = 1, kUsesEncoders = 8;
 constexpr uint8_t kSourceBits[] = {2, 4, 16};  // star camera 0, star camera 1, DGPS
@@ -64,7 +63,7 @@ void PointingEstimator::on_parameters_changed() {
   m.initial_bias_sigma_dps = initial_bias_sigma_dph_ / 3600.0;
   m.gate_sigma = gate_sigma_;
   az_.set_model(m);
-  earth_yaw_dps_ = -earth_rate_dph_ / 3600.0 * std::sin(latitude_deg_ * kRadPerDeg);
+  earth_yaw_dps_ = -earth_rate_dph_ / 3600.0 * std::sin(sky::rad_of(latitude_deg_));
 }
 
 void PointingEstimator::on_start() {
@@ -172,7 +171,7 @@ void PointingEstimator::use_camera(const Input<msg::StarCameraSolution>& camera,
   if (!std::isfinite(c.az_deg()) || !std::isfinite(c.el_deg()) || !(c.sigma_arcsec() >= 0.0)) return;
   // A fix no better than an arcsecond is not believed to be better (the filter's floor).
   const double sky_sigma_deg = std::max(c.sigma_arcsec(), 1.0) / 3600.0;
-  use_fix({c.az_deg(), sky_sigma_deg / std::max(std::cos(c.el_deg() * kRadPerDeg), 1e-3), c.el_deg(), sky_sigma_deg,
+  use_fix({c.az_deg(), sky_sigma_deg / std::max(std::cos(sky::rad_of(c.el_deg())), 1e-3), c.el_deg(), sky_sigma_deg,
            c.latency_s(), camera.age_ns(), index});
 }
 
@@ -259,18 +258,16 @@ void PointingEstimator::publish() {
 
   const bool valid = gyro_fresh && encoders_fresh_ && az_.initialized();
   if (!valid) ++invalid_frames_;
-  const double el_var = el_offset_var_;
   // Projected from the gyros' last sample to now, the instant the frame acts on.
   const double since_gyro_s = static_cast<double>(now_ns() - gyro_time_ns_) * 1e-9;
-  double az = std::fmod(az_.az_deg() + rate_dps_ * since_gyro_s, 360.0);
-  out_.az_deg(az < 0.0 ? az + 360.0 : az);
+  out_.az_deg(sky::wrap_360(az_.az_deg() + rate_dps_ * since_gyro_s));
   out_.sensor_time_s(gyro_clock_s_ + since_gyro_s);
   out_.el_deg(el_encoders_deg_ + el_offset_deg_);
   out_.az_rate_dps(rate_dps_);
   out_.el_rate_dps(el_rate_dps_);
   out_.valid(valid);
   out_.az_sigma_arcmin(az_.az_sigma_deg() * 60.0);
-  out_.el_sigma_arcmin(std::sqrt(el_var) * 60.0);
+  out_.el_sigma_arcmin(std::sqrt(el_offset_var_) * 60.0);
   out_.gyro_bias_yaw_dph(az_.bias_dps() * 3600.0);
   out_.star_camera_age_s(fix_age_s);
   out_.sensors(sensors);
@@ -283,8 +280,7 @@ void PointingEstimator::on_step(const Tick& tick) {
   use_camera(star_camera_0, 0);
   use_camera(star_camera_1, 1);
   use_dgps();
-  el_offset_var_ += el_offset_walk_deg_per_rt_h_ * el_offset_walk_deg_per_rt_h_ / 3600.0 *
-                                          static_cast<double>(tick.period_ns) * 1e-9;
+  el_offset_var_ += el_offset_walk_deg_per_rt_h_ * el_offset_walk_deg_per_rt_h_ / 3600.0 * static_cast<double>(tick.period_ns) * 1e-9;
   publish();
 }
 

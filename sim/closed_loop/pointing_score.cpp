@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sky/angles.hpp"
+
 namespace gondola::closed_loop {
 
 void PointingScore::start(std::size_t history_samples) {
@@ -39,9 +41,7 @@ bool PointingScore::compare(double sensor_time_s, double az_deg, double el_deg, 
   const double f = (sensor_time_s - found->time_s) / (newer->time_s - found->time_s);
   const double true_az = found->az_deg + f * (newer->az_deg - found->az_deg);
   const double true_el = found->el_deg + f * (newer->el_deg - found->el_deg);
-  double d = std::fmod(az_deg - true_az + 180.0, 360.0);
-  if (d < 0.0) d += 360.0;
-  az_err_arcmin = (d - 180.0) * 60.0;
+  az_err_arcmin = sky::wrap_180(az_deg - true_az) * 60.0;
   el_err_arcmin = (el_deg - true_el) * 60.0;
   if (!scored) return true;
   ++compared_;
