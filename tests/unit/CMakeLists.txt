@@ -89,3 +89,5 @@ gondola_unit_test(fault_plan_test SOURCES fault_plan_test.cpp LIBS gondola_soak 
 target_compile_definitions(fault_plan_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gondola_unit_test(soak_analysis_test SOURCES soak_analysis_test.cpp LIBS gondola_soak gondola_components)
 target_compile_definitions(soak_analysis_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The ground's archive: getdata dirfiles (and checkdirfile, from libgetdata-tools, on them).
+gondola_unit_test(ground_archive_test SOURCES ground_archive_test.cpp LIBS gondola_ground_archive)

@@ -1,0 +1,2 @@
+# The ground station (README.md): libraries the ground's commands link.
+add_subdirectory(archive)
