@@ -5,6 +5,7 @@
 #include <map>
 #include <stdexcept>
 
+#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastrtps/types/DynamicDataFactory.h>
 #include <fastrtps/types/DynamicPubSubType.h>
@@ -45,19 +46,17 @@ struct MemberPath {
 // "a.b[3]" -> {"a", "b", "[3]"}
 std::vector<std::string> path_parts(const std::string& path) {
   std::vector<std::string> parts;
-  std::string current;
-  for (char c : path) {
-    if (c == '.' || c == '[') {
-      if (!current.empty()) parts.push_back(current);
-      current = c == '[' ? "[" : "";
-    } else if (c == ']') {
-      parts.push_back(current + ']');
-      current.clear();
-    } else {
-      current += c;
+  std::size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '.') {
+      ++i;
+      continue;
     }
+    const std::size_t end = path[i] == '[' ? path.find(']', i) + 1 : path.find_first_of(".[", i);
+    const std::size_t stop = end == 0 || end == std::string::npos ? path.size() : end;  // 0: npos + 1
+    parts.push_back(path.substr(i, stop - i));
+    i = stop;
   }
-  if (!current.empty()) parts.push_back(current);
   return parts;
 }
 

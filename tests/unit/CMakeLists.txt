@@ -91,3 +91,6 @@ gondola_unit_test(soak_analysis_test SOURCES soak_analysis_test.cpp LIBS gondola
 target_compile_definitions(soak_analysis_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The ground's archive: getdata dirfiles (and checkdirfile, from libgetdata-tools, on them).
 gondola_unit_test(ground_archive_test SOURCES ground_archive_test.cpp LIBS gondola_ground_archive)
+# Flat samples back onto DDS (gondola replay's writer), read by the topic tools' subscription; DDS domain 63.
+gondola_unit_test(telemetry_publisher_test SOURCES telemetry_publisher_test.cpp LIBS gondola_runtime_dds
+                  nlohmann_json::nlohmann_json)
