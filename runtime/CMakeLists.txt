@@ -37,7 +37,7 @@ target_sources(gondola_runtime PRIVATE ${GONDOLA_DEPLOYMENT_XSD_CPP})
 # Only this library talks to Fast DDS (docs/architecture.md, "Layout and dependencies"); components
 # link gondola_runtime alone.
 add_library(gondola_runtime_dds STATIC dds/bridge.cpp dds/glue.cpp dds/participant.cpp dds/security.cpp
-  dds/discovery.cpp dds/dynamic_json.cpp dds/lockstep.cpp dds/rate_meter.cpp dds/raw_ping_pong.cpp dds/tools_command.cpp dds/tools_topic.cpp)
+  dds/discovery.cpp dds/dynamic_flat.cpp dds/dynamic_json.cpp dds/telemetry_feed.cpp dds/lockstep.cpp dds/rate_meter.cpp dds/raw_ping_pong.cpp dds/tools_command.cpp dds/tools_topic.cpp)
 gondola_target_defaults(gondola_runtime_dds)
 target_link_libraries(gondola_runtime_dds PUBLIC gondola_runtime fastrtps fastcdr gondola_dds_types)
 

@@ -116,6 +116,21 @@ uint64_t TopicCatalog::changes() const {
   return changes_;
 }
 
+std::string TopicCatalog::participant_name(const rtps::GuidPrefix_t& prefix) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = participants_.find(prefix);
+  return it == participants_.end() ? std::string() : it->second;
+}
+
+std::vector<std::string> TopicCatalog::participant_names() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> out;
+  for (const auto& [prefix, name] : participants_)
+    if (!own_ || prefix != *own_) out.push_back(name);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 ListeningParticipant::ListeningParticipant(const Domain& domain, const std::string& name)
     : participant(domain, name, "", &catalog, true, kGroundToolLeaseS) {
   catalog.ignore_participant(participant.raw()->guid().guidPrefix);

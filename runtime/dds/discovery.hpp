@@ -27,6 +27,10 @@ class TopicCatalog final : public eprosima::fastdds::dds::DomainParticipantListe
   // How many discovery events (new or removed participants and endpoints) so far: a caller waits
   // for this to stop changing.
   uint64_t changes() const;
+  // The name a participant announced, "" if it is not (or no longer) known.
+  std::string participant_name(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
+  // Every other participant's name now, sorted (a dropped one has left).
+  std::vector<std::string> participant_names() const;
   // Whether every other participant seen has announced both a writer and a reader, as every
   // gondola process does (heartbeat out, parameter commands in). One that has not is most likely
   // still in its endpoint exchange, which can take a heartbeat period (3 s) to repair.
