@@ -9,6 +9,8 @@ add_library(gondola_app STATIC
   cmd_param.cpp
   cmd_lifecycle.cpp
   cmd_preview.cpp
+  cmd_record.cpp
+  cmd_replay.cpp
   cmd_run.cpp
   cmd_security.cpp
   cmd_sky.cpp
@@ -20,7 +22,7 @@ add_library(gondola_app STATIC
   preview_scan.cpp)
 gondola_target_defaults(gondola_app)
 target_link_libraries(gondola_app PUBLIC gondola_process gondola_components gondola_coverage gondola_previews gondola_report
-  gondola_runtime_dds gondola_soak nlohmann_json::nlohmann_json)
+  gondola_runtime_dds gondola_soak gondola_ground_archive nlohmann_json::nlohmann_json)
 
 add_executable(gondola main.cpp)
 gondola_target_defaults(gondola)

@@ -86,6 +86,29 @@ const std::vector<Command>& commands() {
        "            gondola topic echo tlm/filter/out --domain 17 --count 3\n"
        "            gondola topic hz source/out --domain 17 --seconds 5",
        cmd_topic},
+      {"record", "archive a running deployment's telemetry as a getdata dirfile: `gondola record --domain 51 DIR`",
+       "usage: gondola record DIR [--domain N] [--seconds S] [--progress S]\n"
+       "  subscribes to every topic the ground reads (tlm/*, gondola/heartbeat, timing, links, events,\n"
+       "  parameter_ack, */ack) as discovery finds it and writes DIR (new, or empty) as a getdata dirfile:\n"
+       "  one FLOAT64 RAW field per number member, per topic (per process, task or link for heartbeat,\n"
+       "  timing and links) and a <stream>_time field (UNIX seconds at arrival). Beside it: fields.tsv\n"
+       "  (field, topic, instance, member, unit), texts.tsv (text members when they change), events.log,\n"
+       "  commands.log and index.json (ground/archive/README.md). Flushed every 0.25 s: kst2 plots it live:\n"
+       "    kst2 DIR -x tlm_az_telemetry_time -y tlm_az_telemetry__rate_error_dps\n"
+       "  Stops on SIGINT/SIGTERM or after --seconds S; progress every --progress S (default 5) on stderr.\n"
+       "  --domain N  DDS domain (default: $GONDOLA_DOMAIN, else 0)\n"
+       "  --security DIR [--identity NAME]  DDS Security (default identity ground-readonly)",
+       cmd_record},
+      {"replay", "publish an archive (gondola record) back onto DDS at its recorded pace: `gondola replay DIR --domain 61`",
+       "usage: gondola replay DIR [--domain N] [--speed X] [--from T] [--to T] [--wait S] [--progress S]\n"
+       "  every sample of DIR on its topic with its own type, spaced as it arrived when recorded (divided\n"
+       "  by --speed X, default 1, 0.01..1000), from --from T to --to T seconds after the archive's first\n"
+       "  sample (default: all). Waits up to --wait S (default 5) for a reader of every topic first. Text\n"
+       "  members come from texts.tsv; members the archive does not hold keep their defaults.\n"
+       "  Replay onto a domain where no deployment runs: its heartbeats and telemetry would mix.\n"
+       "  --domain N  DDS domain (default: $GONDOLA_DOMAIN, else 0)\n"
+       "  --security DIR [--identity NAME]  DDS Security (the identity must be allowed to publish the topics)",
+       cmd_replay},
       {"cmd", "a ground command and its acknowledgement: `gondola cmd mode stop --to modes`",
        "usage: gondola cmd mode stop|goto|sine_scan|science_scan [mode options] --to COMPONENT [--domain N]\n"
        "                        [--timeout S]\n"

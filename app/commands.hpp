@@ -26,6 +26,8 @@ int cmd_soak(const std::vector<std::string>& args);
 int cmd_sweep(const std::vector<std::string>& args);  // app/cmd_sweep.cpp: a parameter sweep of a scenario  // app/cmd_soak.cpp: the fault-injection soak
 // Ground tools on a running deployment over DDS (runtime/dds/tools.hpp).
 int cmd_topic(const std::vector<std::string>& args);  // app/cmd_topic.cpp: list | echo | hz
+int cmd_record(const std::vector<std::string>& args);  // app/cmd_record.cpp: the archive (ground/archive/)
+int cmd_replay(const std::vector<std::string>& args);  // app/cmd_replay.cpp: an archive back onto DDS
 int cmd_cmd(const std::vector<std::string>& args);    // app/cmd_cmd.cpp: mode | pivot-mode
 int cmd_param(const std::vector<std::string>& args);  // app/cmd_param.cpp: set
 int cmd_resume(const std::vector<std::string>& args); // app/cmd_lifecycle.cpp: out of fault or safe
