@@ -214,7 +214,7 @@ DirfileRecorder::Stream& DirfileRecorder::stream_for(const Pending& p) {
 
   // Names are unique over the archive: a second stream or member that sanitizes to a name taken
   // gets _2, _3, ... (in the order they appeared; fields.tsv says which is which).
-  std::set<std::string> taken;
+  std::set<std::string> taken = {"format", "INDEX"};  // a stream's directory beside DIR/format; getdata's own field
   for (const auto& s : index_.streams) {
     taken.insert(s.name);
     taken.insert(s.time_field);
@@ -247,8 +247,17 @@ DirfileRecorder::Stream& DirfileRecorder::stream_for(const Pending& p) {
 }
 
 void DirfileRecorder::add_stream_fields(const StreamEntry& e) {
+  // Each stream is a fragment in a directory of its own: a dirfile by itself, whose length is its
+  // own (kst2 reads every field of a dirfile up to its reference field's length, and pads a
+  // shorter one with its first samples), and included by DIR/format, so DIR holds every field.
+  std::error_code ec;
+  fs::create_directory(fs::path(dir_) / e.name, ec);
+  if (ec) throw std::runtime_error("cannot create " + dir_ + "/" + e.name + ": " + ec.message());
+  const int fragment = dirfile_->Include((e.name + "/format").c_str(), 0, GD_CREAT | GD_EXCL);
+  if (fragment < 0 || dirfile_->Error())
+    throw std::runtime_error("getdata cannot include " + e.name + "/format: " + dirfile_->ErrorString());
   const auto add = [&](const std::string& name) {
-    GetData::RawEntry raw(name.c_str(), GetData::Float64, 1);
+    GetData::RawEntry raw(name.c_str(), GetData::Float64, 1, fragment);
     if (dirfile_->Add(raw) != 0)
       throw std::runtime_error("getdata cannot add field " + name + ": " + dirfile_->ErrorString());
   };

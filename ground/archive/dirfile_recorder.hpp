@@ -1,6 +1,6 @@
 #pragma once
 // The ground's archive (README.md): every FlatSample the feed hands it, as a getdata dirfile that
-// kst2 plots while it grows. record() only copies the sample into memory; a thread of the
+// kst2 plots while it grows (DIR holds every field; DIR/<stream> is the dirfile of one stream). record() only copies the sample into memory; a thread of the
 // recorder's own writes to disk every flush period, so a slow disk never holds up the feed.
 #include <condition_variable>
 #include <cstdint>

@@ -176,7 +176,7 @@ TEST(DirfileRecorder, WritesOneRawFieldPerMemberThatGetdataReads) {
   EXPECT_EQ(d.EoF("gondola_heartbeat__pcm__uptime_s"), 2);
   EXPECT_EQ(d.EoF("gondola_heartbeat__acs_time"), 2);
   EXPECT_EQ(d.EoF("tlm_az_telemetry__links_3"), 50);
-  EXPECT_EQ(d.NFrames(), 50);  // the longest stream is the reference: kst2 plots all of it
+  EXPECT_EQ(d.NFrames(), 50);  // the longest stream is the reference: kst2 DIR plots all of it
   double uptime[2] = {0, 0};
   ASSERT_EQ(d.GetData("gondola_heartbeat__acs__uptime_s", 0, 0, 0, 2, GetData::Float64, uptime), 2u);
   EXPECT_EQ(uptime[0], 0.0);
@@ -186,6 +186,27 @@ TEST(DirfileRecorder, WritesOneRawFieldPerMemberThatGetdataReads) {
   EXPECT_THAT(fields, HasSubstr("gondola_heartbeat__pcm__uptime_s\tgondola/heartbeat\tpcm\tuptime_s\ts\n"));
   EXPECT_THAT(file_text(dir + "/format"), HasSubstr("# tlm_az_telemetry__rate_error_dps  tlm/az/telemetry  -  "
                                                     "rate_error_dps  [deg/s]"));
+}
+
+// kst2 reads a dirfile's fields up to its reference's length: each stream's own dirfile has its own.
+TEST(DirfileRecorder, EachStreamIsADirfileOfItsOwnLength) {
+  TempDir tmp;
+  const std::string dir = tmp.path + "/archive";
+  const dds::TopicLayout tlm = telemetry_layout(), hb = heartbeat_layout();
+  {
+    DirfileRecorder r(dir, 0);
+    record_scene(r, tlm, hb);
+  }
+  GetData::Dirfile telemetry((dir + "/tlm_az_telemetry").c_str(), GD_RDONLY);
+  ASSERT_EQ(telemetry.Error(), 0) << telemetry.ErrorString();
+  EXPECT_EQ(telemetry.NFrames(), 50);
+  EXPECT_EQ(telemetry.NFields(), 1u + 5u);
+  GetData::Dirfile pcm((dir + "/gondola_heartbeat__pcm").c_str(), GD_RDONLY);
+  ASSERT_EQ(pcm.Error(), 0) << pcm.ErrorString();
+  EXPECT_EQ(pcm.NFrames(), 2);
+  double seq[2] = {-1, -1};
+  ASSERT_EQ(pcm.GetData("gondola_heartbeat__pcm__header_seq", 0, 0, 0, 2, GetData::Float64, seq), 2u);
+  EXPECT_EQ(seq[1], 25.0);
 }
 
 TEST(DirfileRecorder, CheckdirfileFindsNoProblem) {
@@ -201,6 +222,9 @@ TEST(DirfileRecorder, CheckdirfileFindsNoProblem) {
   EXPECT_THAT(result.out, HasSubstr("Syntax OK"));
   EXPECT_THAT(result.out, HasSubstr("No problems found"));
   EXPECT_THAT(result.out, HasSubstr("Found 50 frames"));
+  const auto stream = gondola::testing::run_command("checkdirfile " + dir + "/gondola_heartbeat__acs");
+  EXPECT_EQ(stream.status, 0) << stream.out;
+  EXPECT_THAT(stream.out, HasSubstr("Found 2 frames"));
 }
 
 TEST(DirfileRecorder, WritesATextOnlyWhenItChanges) {
