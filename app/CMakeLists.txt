@@ -5,6 +5,7 @@ add_library(gondola_app STATIC
   cmd_coverage.cpp
   cmd_cmd.cpp
   cmd_describe.cpp
+  cmd_ground.cpp
   cmd_launch.cpp
   cmd_param.cpp
   cmd_lifecycle.cpp
@@ -20,7 +21,9 @@ add_library(gondola_app STATIC
   preview_scan.cpp)
 gondola_target_defaults(gondola_app)
 target_link_libraries(gondola_app PUBLIC gondola_process gondola_components gondola_coverage gondola_previews gondola_report
-  gondola_runtime_dds gondola_soak nlohmann_json::nlohmann_json)
+  gondola_runtime_dds gondola_soak gondola_ground nlohmann_json::nlohmann_json)
+# The page `gondola ground` serves unless --web-root says otherwise (ground/web builds it).
+target_compile_definitions(gondola_app PRIVATE GONDOLA_WEB_ROOT="${CMAKE_BINARY_DIR}/ground/web/dist")
 
 add_executable(gondola main.cpp)
 gondola_target_defaults(gondola)

@@ -204,6 +204,22 @@ const std::vector<Command>& commands() {
        "  --duration S  wall seconds (default 300)\n"
        "  --domain N    DDS domain (default 218); the namespaces are named after it",
        cmd_soak},
+      {"ground", "the ground station: a live dashboard in the browser, alarms, commanding with a token",
+       "usage: gondola ground [--domain N] [--listen ADDR:PORT] [--limits FILE] [--deployment FILE]\n"
+       "                      [--token-file FILE | --read-only] [--command-log FILE] [--web-root DIR] [--seconds S]\n"
+       "  reads the domain's telemetry (tlm/*) and health topics (heartbeats, task timing, DDS links,\n"
+       "  events, acknowledgements) and serves the dashboard at http://ADDR:PORT/ (default\n"
+       "  127.0.0.1:8080, loopback only; --listen 0.0.0.0:8080 opens it to the ground network). A value\n"
+       "  older than its topic's rhythm is shown stale, a process without heartbeats for 1.5 s lost.\n"
+       "  Commanding from the page needs the token printed at start (the page's address ?token=T), or\n"
+       "  written to --token-file FILE (mode 0600); --read-only: no token, every command refused.\n"
+       "  --limits FILE      yellow/red limits per channel (deploy/limits.xml); crossings raise alarms\n"
+       "                     that latch until acknowledged\n"
+       "  --deployment FILE  the deployment running: its components' own checks vet parameter sets and\n"
+       "                     fill the forms' ranges\n"
+       "  --command-log FILE every command (who, what, when, answer), one JSON object a line\n"
+       "  --seconds S        stop after S seconds (default: until Ctrl-C). ground/README.md",
+       cmd_ground},
       {"sweep", "a scenario on simulated time for every combination of parameter values: table and figure",
        "usage: gondola sweep SCENARIO --param COMPONENT.PARAMETER=V1,V2,... [--param ...] [--deployment FILE]\n"
        "                     [--duration S] [--jobs N] [--out DIR]\n"

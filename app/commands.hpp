@@ -30,6 +30,7 @@ int cmd_cmd(const std::vector<std::string>& args);    // app/cmd_cmd.cpp: mode |
 int cmd_param(const std::vector<std::string>& args);  // app/cmd_param.cpp: set
 int cmd_resume(const std::vector<std::string>& args); // app/cmd_lifecycle.cpp: out of fault or safe
 int cmd_safe(const std::vector<std::string>& args);   // app/cmd_lifecycle.cpp: into safe
+int cmd_ground(const std::vector<std::string>& args);  // app/cmd_ground.cpp: the ground station
 int cmd_security(const std::vector<std::string>& args);  // app/cmd_security.cpp: init
 int cmd_preview(const std::vector<std::string>& args);  // dispatches to the preview_* below
 // `gondola preview <what>`, one file each (app/preview_<what>.cpp).
