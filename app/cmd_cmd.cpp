@@ -11,32 +11,20 @@
 #include "app/command_outcome.hpp"
 #include "app/commands.hpp"
 #include "app/tool_domain.hpp"
+#include "ground/mode_commands.hpp"
 
 namespace gondola::app {
 namespace {
 
-// ObservingMode codes (idl/modes.idl), the options each mode takes and those it needs: a goto
-// without --az would otherwise go to azimuth 0, the default of the message field.
-struct ModeSpec {
-  uint8_t code;
-  std::set<std::string> options;
-  std::set<std::string> required;
-};
-const std::map<std::string, ModeSpec>& mode_specs() {
-  static const std::map<std::string, ModeSpec> specs = {
-      {"stop", {0, {}, {}}},
-      {"goto", {1, {"--az", "--el", "--accel"}, {"--az", "--el"}}},
-      {"sine_scan",
-       {2, {"--center", "--amplitude", "--accel", "--el", "--el-step", "--el-step-every", "--el-step-count"},
-        {"--center", "--amplitude", "--accel", "--el"}}},
-      // The sky box, elevations and step size are ObservingModes parameters (components/modes/README.md).
-      {"science_scan", {3, {"--accel", "--el-step-every"}, {}}},
-  };
-  return specs;
+// The command-line option of each ModeCommand member (ground/mode_commands.hpp has which
+// members each mode takes and needs).
+const std::map<std::string, std::string>& option_of_member() {
+  static const std::map<std::string, std::string> options = {
+      {"az_deg", "--az"},           {"el_deg", "--el"},           {"center_az_deg", "--center"},
+      {"amplitude_deg", "--amplitude"}, {"accel_dps2", "--accel"}, {"el_step_deg", "--el-step"},
+      {"el_step_every", "--el-step-every"}, {"el_step_count", "--el-step-count"}};
+  return options;
 }
-
-const std::set<std::string> kModeOptions = {"--az", "--el", "--center", "--amplitude", "--accel", "--el-step",
-                                             "--el-step-every", "--el-step-count"};
 
 std::string required_target(const cli::Args& args) {
   const auto to = args.get("--to");
@@ -49,20 +37,23 @@ uint32_t count_option(const cli::Args& args, const std::string& name) {
 }
 
 int cmd_mode(const std::vector<std::string>& argv) {
-  std::set<std::string> options = with_domain_options(kModeOptions);
+  std::set<std::string> mode_options;
+  for (const auto& [member, option] : option_of_member()) mode_options.insert(option);
+  std::set<std::string> options = with_domain_options(mode_options);
   options.insert({"--to", "--timeout"});
   cli::Args args(argv, {}, options);
   if (args.positional().size() != 1) throw cli::UsageError("expected one mode: stop, goto, sine_scan or science_scan");
   const std::string mode = args.positional()[0];
-  const auto spec = mode_specs().find(mode);
-  if (spec == mode_specs().end()) throw cli::UsageError("unknown mode " + mode + "; expected stop, goto, sine_scan or science_scan");
-  for (const auto& o : kModeOptions)
-    if (args.get(o) && !spec->second.options.count(o)) throw cli::UsageError(o + " does not apply to mode " + mode);
-  for (const auto& o : spec->second.required) {
-    if (args.get(o)) continue;
+  const auto spec = ground::mode_specs().find(mode);
+  if (spec == ground::mode_specs().end())
+    throw cli::UsageError("unknown mode " + mode + "; expected stop, goto, sine_scan or science_scan");
+  for (const auto& [member, option] : option_of_member())
+    if (args.get(option) && !spec->second.members.count(member)) throw cli::UsageError(option + " does not apply to mode " + mode);
+  for (const auto& member : spec->second.required) {
+    if (args.get(option_of_member().at(member))) continue;
     std::string all;
-    for (const auto& r : spec->second.required) all += " " + r + " V";
-    throw cli::UsageError("mode " + mode + " needs " + o + " (its required options:" + all + ")");
+    for (const auto& r : spec->second.required) all += " " + option_of_member().at(r) + " V";
+    throw cli::UsageError("mode " + mode + " needs " + option_of_member().at(member) + " (its required options:" + all + ")");
   }
 
   msg::ModeCommand c;

@@ -14,12 +14,6 @@ const std::map<std::string, ModeSpec>& mode_specs() {
   return specs;
 }
 
-const std::vector<std::string>& mode_members() {
-  static const std::vector<std::string> members = {"az_deg",        "el_deg",      "center_az_deg", "amplitude_deg",
-                                                   "accel_dps2",    "el_step_deg", "el_step_every", "el_step_count"};
-  return members;
-}
-
 const std::map<std::string, uint8_t>& pivot_modes() {
   static const std::map<std::string, uint8_t> modes = {{"velocity", 0}, {"torque", 1}};
   return modes;

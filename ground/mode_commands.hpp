@@ -6,7 +6,6 @@
 #include <map>
 #include <set>
 #include <string>
-#include <vector>
 
 namespace gondola::ground {
 
@@ -18,8 +17,6 @@ struct ModeSpec {
 // "stop", "goto", "sine_scan", "science_scan" (the sky box and elevations of a science scan are
 // ObservingModes parameters).
 const std::map<std::string, ModeSpec>& mode_specs();
-// Every ModeCommand member a mode may take, in the message's order.
-const std::vector<std::string>& mode_members();
 
 // PivotMode (idl/pivot.idl): "velocity" 0, "torque" 1.
 const std::map<std::string, uint8_t>& pivot_modes();

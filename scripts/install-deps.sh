@@ -10,7 +10,7 @@ packages=(
   libsundials-dev libeigen3-dev
   liberfa-dev libhealpix-cxx-dev libcfitsio-dev
   libxml2-dev libxml2-utils libtinyxml2-dev nlohmann-json3-dev
-  libcairo2-dev libgetdata-dev
+  libcairo2-dev libgetdata-dev libcivetweb-dev
   iproute2 procps rt-tests nftables util-linux
   cyclonedds-dev cyclonedds-tools
   openssl tcpdump

@@ -89,3 +89,6 @@ gondola_unit_test(fault_plan_test SOURCES fault_plan_test.cpp LIBS gondola_soak 
 target_compile_definitions(fault_plan_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gondola_unit_test(soak_analysis_test SOURCES soak_analysis_test.cpp LIBS gondola_soak gondola_components)
 target_compile_definitions(soak_analysis_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gondola_unit_test(ground_model_test SOURCES ground_model_test.cpp LIBS gondola_ground)
+gondola_unit_test(ground_limits_test SOURCES ground_limits_test.cpp LIBS gondola_ground)
+target_compile_definitions(ground_limits_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
