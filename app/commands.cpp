@@ -210,7 +210,7 @@ const std::vector<Command>& commands() {
        "  reads the domain's telemetry (tlm/*) and health topics (heartbeats, task timing, DDS links,\n"
        "  events, acknowledgements) and serves the dashboard at http://ADDR:PORT/ (default\n"
        "  127.0.0.1:8080, loopback only; --listen 0.0.0.0:8080 opens it to the ground network). A value\n"
-       "  older than its topic's rhythm is shown stale, a process without heartbeats for 1.5 s lost.\n"
+       "  older than its topic's rhythm is shown stale, a process without heartbeats for 1 s lost.\n"
        "  Commanding from the page needs the token printed at start (the page's address ?token=T), or\n"
        "  written to --token-file FILE (mode 0600); --read-only: no token, every command refused.\n"
        "  --limits FILE      yellow/red limits per channel (deploy/limits.xml); crossings raise alarms\n"

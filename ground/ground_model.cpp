@@ -66,7 +66,13 @@ void GroundModel::add_health(const std::string& topic, const dds::FlatSample& s)
     const std::string name = text_of(s, "process_name");
     ProcessState& p = processes_[name];
     const long pid = static_cast<long>(number_of(s, "pid"));
-    if (p.pid != 0 && pid != p.pid) ++p.restarts;
+    if (p.pid != 0 && pid != p.pid) {
+      ++p.restarts;
+      ++changes_;
+      ended_.push_back({name, p.pid, p.uptime_s, p.last_ns});
+      // Its death was not seen as missed heartbeats (the restart came sooner): an alarm all the same.
+      if (!p.lost) raise("process:" + name, Level::red, seconds(s.arrival_ns - p.last_ns), seconds(s.arrival_utc_ns));
+    }
     p.pid = pid;
     p.last_ns = s.arrival_ns;
     p.uptime_s = number_of(s, "uptime_s");
@@ -123,6 +129,7 @@ void GroundModel::raise(const std::string& channel, Level level, double value, d
       return;
     }
   alarms_.push_back(Alarm{next_alarm_id_++, channel, level, value, utc_s, true, false});
+  ++changes_;
 }
 
 void GroundModel::clear(const std::string& channel) {
@@ -159,8 +166,10 @@ void GroundModel::refresh(int64_t now_ns, double now_utc_s, const std::vector<st
     const bool lost = gone || seconds(now_ns - p.last_ns) > kHeartbeatLostS;
     if (lost && !p.lost) raise("process:" + name, Level::red, seconds(now_ns - p.last_ns), now_utc_s);
     if (!lost && p.lost) clear("process:" + name);
+    if (lost != p.lost) ++changes_;
     p.lost = lost;
   }
+  std::erase_if(ended_, [&](const EndedProcess& e) { return seconds(now_ns - e.last_ns) > kEndedShownS; });
 }
 
 bool GroundModel::latest(const std::string& channel, double& value) const {
@@ -194,7 +203,10 @@ nlohmann::json GroundModel::status_json(int64_t now_ns, double now_utc_s) const 
   for (const auto& [name, p] : processes_)
     processes.push_back({{"name", name}, {"pid", p.pid}, {"heartbeat_age_s", seconds(now_ns - p.last_ns)},
                          {"lost", p.lost}, {"realtime", p.realtime}, {"restarts", p.restarts},
-                         {"uptime_s", p.uptime_s}, {"fault", p.fault}, {"safe", p.safe}});
+                         {"uptime_s", p.uptime_s}, {"fault", p.fault}, {"safe", p.safe}, {"ended", false}});
+  for (const EndedProcess& e : ended_)
+    processes.push_back({{"name", e.name}, {"pid", e.pid}, {"heartbeat_age_s", seconds(now_ns - e.last_ns)},
+                         {"lost", true}, {"uptime_s", e.uptime_s}, {"ended", true}});
   // Health topics come once a second: stale after three.
   const auto health_stale = [&](int64_t last_ns) { return seconds(now_ns - last_ns) > 3.0; };
   json tasks = json::array();

@@ -21,8 +21,8 @@ namespace gondola::ground {
 inline constexpr double kStalePeriods = 3.0;
 // ...and never sooner than this (a 120 Hz topic delivered in bursts by a busy host is not dead).
 inline constexpr double kStaleFloorS = 0.5;
-// A process is lost after this long without a heartbeat (they come at 4 Hz).
-inline constexpr double kHeartbeatLostS = 1.5;
+// A process is lost after this long without a heartbeat (they come at 4 Hz: four missed).
+inline constexpr double kHeartbeatLostS = 1.0;
 
 struct TopicState {
   const dds::TopicLayout* layout = nullptr;
@@ -44,6 +44,17 @@ struct ProcessState {
   unsigned fault = 0, safe = 0;
   bool lost = false;
 };
+
+// An earlier incarnation of a process (its pid heartbeats no more: a new pid took its name, as
+// when the launcher restarts it within a second, faster than its heartbeats would be missed).
+// Shown as lost for kEndedShownS, so a crash the operator did not see is still on the page.
+struct EndedProcess {
+  std::string name;
+  long pid = 0;
+  double uptime_s = 0;
+  int64_t last_ns = 0;  // its last heartbeat
+};
+inline constexpr double kEndedShownS = 60.0;
 
 struct TaskState {
   double rate_hz = 0, lateness_p99_us = 0, exec_p99_us = 0;
@@ -96,6 +107,9 @@ class GroundModel {
 
   const std::map<std::string, TopicState>& topics() const { return topics_; }
   const std::map<std::string, ProcessState>& processes() const { return processes_; }
+  const std::vector<EndedProcess>& ended_processes() const { return ended_; }
+  // Counts changes of any process's state or of the alarms: the server pushes a status at once.
+  uint64_t changes() const { return changes_; }
   const std::vector<Alarm>& alarms() const { return alarms_; }
   const std::map<std::string, ChannelState>& channels() const { return channels_; }
   bool stale(const TopicState& t, int64_t now_ns) const;
@@ -116,6 +130,8 @@ class GroundModel {
 
   std::map<std::string, TopicState> topics_;
   std::map<std::string, ProcessState> processes_;
+  std::vector<EndedProcess> ended_;
+  uint64_t changes_ = 0;
   std::map<std::string, TaskState> tasks_;  // "process/task"
   std::map<std::string, LinkState> links_;  // "process topic direction"
   std::map<std::string, ChannelState> channels_;

@@ -174,10 +174,18 @@ struct Station::Impl {
                          {"severity", e.severity}, {"key", e.key}, {"text", e.text}, {"count", e.count}});
       }
       for (json& entry : desk.take_log()) out.push_back({{"type", "command"}, {"entry", std::move(entry)}});
-      if (monotonic_ns() >= next_status) {
-        next_status += kStatusEveryNs;
-        out.push_back(status_now());
+      // Every 0.5 s, and at once when a process or an alarm changed (a process restarted within
+      // a second is lost for less than a status period).
+      const std::vector<std::string> discovered = feed.processes();
+      bool due = monotonic_ns() >= next_status;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        model.refresh(monotonic_ns(), utc_now_s(), discovered);
+        due = due || model.changes() != pushed_changes;
+        pushed_changes = model.changes();
+        if (due) out.push_back(model.status_json(monotonic_ns(), utc_now_s()));
       }
+      if (due) next_status = monotonic_ns() + kStatusEveryNs;
       broadcast(out);
     }
   }
@@ -294,6 +302,7 @@ struct Station::Impl {
   std::vector<const dds::TopicLayout*> layouts, new_layouts;
   std::vector<std::string> skipped;
   uint64_t samples = 0;
+  uint64_t pushed_changes = 0;  // the model's changes() when the last status went out
   std::mutex clients_mutex;
   std::set<mg_connection*> clients;
   std::atomic<bool> stopping{false};

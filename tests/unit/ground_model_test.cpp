@@ -78,9 +78,9 @@ TEST(GroundModel, AProcessIsLostWhenItsHeartbeatsStopAndRaisesAnAlarm) {
   GroundModel m;
   for (int i = 0; i < 8; ++i) m.add(f.beat(i * 250 * kMs, "pcm", 100));
   const int64_t last = 7 * 250 * kMs;
-  m.refresh(last + 1400 * kMs, 0, {"pcm"});
+  m.refresh(last + 900 * kMs, 0, {"pcm"});
   EXPECT_FALSE(m.processes().at("pcm").lost);
-  m.refresh(last + 1600 * kMs, 0, {"pcm"});
+  m.refresh(last + 1100 * kMs, 0, {"pcm"});
   EXPECT_TRUE(m.processes().at("pcm").lost);
   ASSERT_EQ(m.alarms().size(), 1u);
   EXPECT_EQ(m.alarms()[0].channel, "process:pcm");
@@ -104,6 +104,27 @@ TEST(GroundModel, ANewPidUnderTheSameNameIsARestart) {
   EXPECT_EQ(m.processes().at("pcm").restarts, 1);
   m.refresh(5010 * kMs, 0, {"pcm"});
   EXPECT_FALSE(m.processes().at("pcm").lost);
+}
+
+TEST(GroundModel, AProcessRestartedFasterThanItsHeartbeatsAreMissedStillShowsItsLostIncarnation) {
+  Feed f;
+  GroundModel m;
+  m.add(f.beat(0, "pcm", 100));
+  m.refresh(500 * kMs, 0, {"pcm"});
+  const uint64_t before = m.changes();
+  m.add(f.beat(800 * kMs, "pcm", 200));  // killed and back within 1 s: never missed long enough
+  EXPECT_GT(m.changes(), before);
+  ASSERT_EQ(m.ended_processes().size(), 1u);
+  EXPECT_EQ(m.ended_processes()[0].pid, 100);
+  ASSERT_EQ(m.alarms().size(), 1u);
+  EXPECT_EQ(m.alarms()[0].channel, "process:pcm");
+  const auto status = m.status_json(900 * kMs, 0);
+  ASSERT_EQ(status["processes"].size(), 2u);
+  EXPECT_EQ(status["processes"][1]["pid"], 100);
+  EXPECT_EQ(status["processes"][1]["lost"], true);
+  EXPECT_EQ(status["processes"][1]["ended"], true);
+  m.refresh(61'000 * kMs, 0, {"pcm"});
+  EXPECT_TRUE(m.ended_processes().empty()) << "shown for a minute";
 }
 
 TEST(GroundModel, AnAlarmLatchesUntilAcknowledgedEvenAfterTheValueCameBack) {
