@@ -55,3 +55,8 @@ add_dependencies(security_test cyclone_peer rogue_commander)
 # Simulated time across processes (gondola launch --sim-time) on DDS domains 214-216: bit for bit
 # the single-process run, twice; a process killed mid-run stops the others, naming it.
 gondola_integration_test(lockstep_test TIMEOUT 300 LIBS nlohmann_json::nlohmann_json PROPERTIES RUN_SERIAL TRUE)
+
+# The ground station: gondola launch of deploy/sim-distributed.xml, gondola ground beside it, its
+# HTTP commanding and the dashboard in headless Chromium (DDS domain 57, port 18157).
+gondola_integration_test(ground_station_test TIMEOUT 400 LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(ground_station_test PRIVATE GONDOLA_BUILD_DIR="${CMAKE_BINARY_DIR}")
