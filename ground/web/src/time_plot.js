@@ -89,6 +89,7 @@ function yRange(data) {
     }
   }
   if (!Number.isFinite(lo)) return { min: -1, max: 1 };
-  const pad = Math.max((hi - lo) * 0.08, Math.abs(hi) * 1e-6, 1e-9);
+  // a flat line still gets a readable axis (el holding at 40 deg, not 40 40 40)
+  const pad = Math.max((hi - lo) * 0.08, Math.abs(hi) * 1e-3, 1e-6);
   return { min: lo - pad, max: hi + pad };
 }
