@@ -7,6 +7,7 @@ import { fieldInput, setInput, readInput } from './form_fields.js';
 import { currentValue } from './current_values.js';
 import { sendCommand } from './api.js';
 import { token } from './token.js';
+import { attachParameterHelp, parameterValueCheck } from './parameter_help.js';
 
 const forms = []; // {command, form, inputs: Map name -> input, touched}
 
@@ -25,24 +26,53 @@ export function buildCommandForms(store, onAnswer) {
     const key = commandKey(command, taken);
     taken.add(key);
     const inputs = new Map();
+    const labels = new Map();
     const result = el('span', { class: 'command-answer', 'data-testid': `command-answer-${key}`, dataset: { status: 'none' } });
     const rows = (command.fields || []).map((field) => {
       const input = fieldInput(field);
       setInput(input, field, field.default);
       inputs.set(field.name, input);
-      return el('label', { class: 'field' }, el('span', {}, field.name), input, field.unit ? el('span', { class: 'unit' }, field.unit) : null,
+      const label = el('label', { class: 'field', dataset: { fieldName: field.name } }, el('span', {}, field.name), input, field.unit ? el('span', { class: 'unit' }, field.unit) : null,
         field.min !== undefined && field.min !== null ? el('span', { class: 'range' }, `${field.min}…${field.max ?? '∞'}`) : null);
+      labels.set(field.name, label);
+      return label;
     });
     const form = el('form', { class: `command${command.dangerous ? ' dangerous' : ''}`, dataset: { command: key, kind: command.kind }, 'data-testid': `command-${key}` },
       el('fieldset', {}, el('legend', {}, command.label || key, command.dangerous ? el('span', { class: 'danger-mark' }, ' ⚠') : null),
         rows, el('button', { type: 'submit' }, 'send'), result));
-    const entry = { command, form, inputs, result, key, touched: false };
+    const entry = { command, form, inputs, labels, result, key, touched: false };
     form.addEventListener('input', () => { entry.touched = true; });
+    form.addEventListener('change', () => showModeMembers(entry));
+    showModeMembers(entry);
+    attachParameterHelp(entry);
     form.addEventListener('submit', (event) => { event.preventDefault(); submit(entry, onAnswer); });
     container.append(form);
     forms.push(entry);
   }
   refreshCommandForms(store);
+}
+
+// A form with a per-mode member list (hello.commands[].modes: {mode: {members, required}}) shows
+// only the chosen mode's fields, the required ones marked, and sends only those.
+function showModeMembers(entry) {
+  const select = entry.inputs.get('mode');
+  const spec = entry.command.modes?.[select?.value];
+  if (!spec) return;
+  for (const [name, label] of entry.labels) {
+    if (name === 'mode') continue;
+    label.hidden = !spec.members.includes(name);
+    label.classList.toggle('required', (spec.required || []).includes(name));
+  }
+}
+
+function fieldsToSend(entry) {
+  const spec = entry.command.modes?.[entry.inputs.get('mode')?.value];
+  const fields = entry.command.fields || [];
+  return spec ? fields.filter((f) => f.name === 'mode' || spec.members.includes(f.name)) : fields;
+}
+
+function requiredOf(entry) {
+  return entry.command.modes?.[entry.inputs.get('mode')?.value]?.required || [];
 }
 
 // Follows the telemetry while the operator has not touched the form; enables it when commanding.
@@ -60,6 +90,7 @@ export function refreshCommandForms(store) {
       const input = entry.inputs.get(field.name);
       if (value !== undefined && document.activeElement !== input) setInput(input, field, value);
     }
+    showModeMembers(entry);
   }
 }
 
@@ -81,9 +112,12 @@ async function submit(entry, onAnswer) {
   const body = { kind: entry.command.kind };
   if (entry.command.to) body.to = entry.command.to;
   Object.assign(body, entry.command.fixed || {});
-  for (const field of entry.command.fields || []) {
+  const values = parameterValueCheck(entry);
+  if (values.error) { show(entry, 'invalid', `not sent: ${values.error}`); return; }
+  for (const field of fieldsToSend(entry)) {
     const read = readInput(entry.inputs.get(field.name), field);
     if (read.error) { show(entry, 'invalid', `not sent: ${read.error}`); return; }
+    if (read.skip && requiredOf(entry).includes(field.name)) { show(entry, 'invalid', `not sent: ${body.mode ?? entry.key} needs ${field.name}`); return; }
     if (!read.skip) body[field.name] = read.value;
   }
   const summary = describe(entry, body);

@@ -11,12 +11,14 @@ function describeRequest(request) {
   return Object.entries(request).map(([k, v]) => `${k}=${v}`).join(' ');
 }
 
+// entry: {t, who, what: the request, answer: {status, reason, ...}, answered_t}
 export function addServerEntry(entry) {
+  const answer = entry.answer || entry;
   entries.push({
     t: entry.t ?? Date.now() / 1000,
-    command: entry.summary || describeRequest(entry.request ?? entry.body ?? entry.command),
-    status: entry.status ?? '',
-    reason: entry.reason ?? entry.error ?? '',
+    command: `${describeRequest(entry.what ?? entry.request)}${entry.who ? ` (${entry.who})` : ''}`,
+    status: answer.status ?? '',
+    reason: answer.reason ?? answer.error ?? '',
   });
   render();
 }

@@ -22,6 +22,7 @@ export function fieldInput(field) {
 export function setInput(input, field, value) {
   if (value === undefined || value === null) return;
   if (field.type === 'bool') input.checked = !!value;
+  else if (field.type === 'choice' && !(field.choices || []).includes(String(value))) return; // an enum the page cannot name
   else if (typeof value === 'number' && field.type !== 'integer') input.value = String(Number(value.toPrecision(10)));
   else input.value = String(value);
 }

@@ -249,10 +249,13 @@ async function pcmGoesStaleAndLost(page) {
       if (watch.lostMs === null && row?.dataset.state === 'lost') watch.lostMs = performance.now();
     }, 20);
   }, options.pcmTopics);
+  // The command names its process itself (the side that started the deployment knows the pid):
+  // a pid read off the page would be whatever wrote a heartbeat named pcm on the domain.
+  const command = options.killPcmCmd;
   const killedAt = await page.evaluate(() => performance.now());
-  const killed = spawnSync('sh', ['-c', options.killPcmCmd], { encoding: 'utf8', timeout: 5000 });
-  if (killed.status !== 0) throw new Error(`the kill command "${options.killPcmCmd}" failed (${killed.status}): ${killed.stderr || killed.error}`);
-  log(`killed pcm with: ${options.killPcmCmd}`);
+  const killed = spawnSync('sh', ['-c', command], { encoding: 'utf8', timeout: 5000 });
+  if (killed.status !== 0) throw new Error(`the kill command "${command}" failed (${killed.status}): ${killed.stderr || killed.error}`);
+  log(`killed pcm with: ${command}`);
   const watch = await waitInPage(page, () => {
     const w = window.__pcmWatch;
     return w.staleMs !== null && w.lostMs !== null ? { staleMs: w.staleMs, lostMs: w.lostMs, values: w.values } : null;
