@@ -8,3 +8,6 @@ gondola_target_defaults(gondola_ground)
 target_include_directories(gondola_ground PRIVATE ${CIVETWEB_INCLUDE_DIR})
 target_link_libraries(gondola_ground PUBLIC gondola_runtime_dds gondola_components nlohmann_json::nlohmann_json tinyxml2
   PRIVATE ${CIVETWEB_LIBRARY})
+
+# the dashboard it serves (GONDOLA_WEB_DIST, the default --web-root)
+add_subdirectory(web)
