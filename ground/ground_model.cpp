@@ -64,8 +64,11 @@ void GroundModel::add(const dds::FlatSample& s) {
 void GroundModel::add_health(const std::string& topic, const dds::FlatSample& s) {
   if (topic == "gondola/heartbeat") {
     const std::string name = text_of(s, "process_name");
-    ProcessState& p = processes_[name];
     const long pid = static_cast<long>(number_of(s, "pid"));
+    // A heartbeat of an incarnation already replaced, delivered late, is not a second restart.
+    for (const EndedProcess& e : ended_)
+      if (e.name == name && e.pid == pid) return;
+    ProcessState& p = processes_[name];
     if (p.pid != 0 && pid != p.pid) {
       ++p.restarts;
       ++changes_;

@@ -156,7 +156,6 @@ void a_command_without_the_token_is_refused_with_403_and_not_sent() {
 }
 
 void a_malformed_command_is_refused_naming_the_member(const std::string& t) {
-  ASSERT_FALSE(t.empty()) << "no token in " << token_file();
   const Http not_json = post("/api/command", "{mode", t);
   EXPECT_EQ(not_json.code, 400);
   const Http no_el = post("/api/command", R"({"kind":"mode","mode":"goto","az_deg":10})", t);

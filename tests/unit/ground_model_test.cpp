@@ -123,6 +123,9 @@ TEST(GroundModel, AProcessRestartedFasterThanItsHeartbeatsAreMissedStillShowsIts
   EXPECT_EQ(status["processes"][1]["pid"], 100);
   EXPECT_EQ(status["processes"][1]["lost"], true);
   EXPECT_EQ(status["processes"][1]["ended"], true);
+  m.add(f.beat(850 * kMs, "pcm", 100));  // the old one's last heartbeat, delivered late
+  EXPECT_EQ(m.processes().at("pcm").restarts, 1);
+  EXPECT_EQ(m.processes().at("pcm").pid, 200);
   m.refresh(61'000 * kMs, 0, {"pcm"});
   EXPECT_TRUE(m.ended_processes().empty()) << "shown for a minute";
 }
