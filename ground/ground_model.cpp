@@ -190,6 +190,10 @@ bool GroundModel::latest(const std::string& channel, double& value) const {
 std::vector<EventEntry> GroundModel::take_events() {
   std::vector<EventEntry> out(new_events_.begin(), new_events_.end());
   new_events_.clear();
+  for (const EventEntry& e : out) {
+    event_history_.push_back(e);
+    if (event_history_.size() > kEventHistory) event_history_.pop_front();
+  }
   return out;
 }
 

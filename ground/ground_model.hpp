@@ -117,6 +117,9 @@ class GroundModel {
   bool latest(const std::string& channel, double& value) const;
   // Events since the previous call (the server sends each once).
   std::vector<EventEntry> take_events();
+  // The latest kEventHistory events handed out, oldest first: what a page opened later is shown.
+  const std::deque<EventEntry>& event_history() const { return event_history_; }
+  static constexpr std::size_t kEventHistory = 500;
 
   // The dashboard protocol's objects (ground/README.md).
   nlohmann::json status_json(int64_t now_ns, double now_utc_s) const;
@@ -137,7 +140,7 @@ class GroundModel {
   std::map<std::string, ChannelState> channels_;
   std::map<std::string, std::vector<std::pair<std::size_t, std::string>>> limited_members_;  // topic -> (index, channel)
   std::vector<Alarm> alarms_;
-  std::deque<EventEntry> new_events_;
+  std::deque<EventEntry> new_events_, event_history_;
   uint64_t next_alarm_id_ = 1;
 };
 

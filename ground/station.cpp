@@ -43,6 +43,11 @@ json layout_json(const dds::TopicLayout& l) {
   return {{"type", "layout"}, {"topic", l.topic}, {"type_name", l.type}, {"numbers", l.numbers}, {"texts", l.texts}};
 }
 
+json event_json(const EventEntry& e) {
+  return {{"type", "event"}, {"t", e.utc_s}, {"process", e.process}, {"component", e.component},
+          {"severity", e.severity}, {"key", e.key}, {"text", e.text}, {"count", e.count}};
+}
+
 json enums_json() {
   return {{"gondola::msg::ModeStatus.mode", {"stop", "goto", "sine_scan", "science_scan"}}};
 }
@@ -169,9 +174,7 @@ struct Station::Impl {
                          {"numbers", std::move(b.numbers)}, {"texts", std::move(b.texts)}});
           b = Batch{};
         }
-        for (const EventEntry& e : model.take_events())
-          out.push_back({{"type", "event"}, {"t", e.utc_s}, {"process", e.process}, {"component", e.component},
-                         {"severity", e.severity}, {"key", e.key}, {"text", e.text}, {"count", e.count}});
+        for (const EventEntry& e : model.take_events()) out.push_back(event_json(e));
       }
       for (json& entry : desk.take_log()) out.push_back({{"type", "command"}, {"entry", std::move(entry)}});
       // Every 0.5 s, and at once when a process or an alarm changed (a process restarted within
@@ -277,6 +280,10 @@ struct Station::Impl {
     const json state = s.state_json();
     std::vector<std::string> first = {state["hello"].dump()};
     for (const json& l : state["layouts"]) first.push_back(l.dump());
+    {
+      std::lock_guard<std::mutex> lock(s.mutex);
+      for (const EventEntry& e : s.model.event_history()) first.push_back(event_json(e).dump(-1, ' ', false, json::error_handler_t::replace));
+    }
     first.push_back(state["status"].dump(-1, ' ', false, json::error_handler_t::replace));
     std::lock_guard<std::mutex> lock(s.clients_mutex);
     for (const std::string& t : first) mg_websocket_write(conn, MG_WEBSOCKET_OPCODE_TEXT, t.data(), t.size());

@@ -71,6 +71,10 @@ TEST(GroundModel, EventLikeTopicsNeverGoStale) {
   EXPECT_EQ(events[0].key, "command_refused");
   EXPECT_EQ(events[0].process, "pcm");
   EXPECT_TRUE(m.take_events().empty());  // each event is handed once
+  ASSERT_EQ(m.event_history().size(), 1u);  // and kept for a page opened later
+  for (int i = 0; i < 600; ++i) m.add({&f.events, {1, 1}, {"modes", "x", "k"}, "pcm", i, i});
+  m.take_events();
+  EXPECT_EQ(m.event_history().size(), GroundModel::kEventHistory);
 }
 
 TEST(GroundModel, AProcessIsLostWhenItsHeartbeatsStopAndRaisesAnAlarm) {
