@@ -4,12 +4,14 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <thread>
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/tool_domain.hpp"
+#include "ground/archive/dirfile_recorder.hpp"
 #include "ground/station.hpp"
 #include "runtime/clock.hpp"
 #include "runtime/process/runner.hpp"
@@ -53,7 +55,7 @@ std::string page_address(const std::string& listen) {
 int cmd_ground(const std::vector<std::string>& argv) {
   cli::Args args(argv, {"--read-only"},
                  with_domain_options({"--listen", "--web-root", "--limits", "--deployment", "--token-file",
-                                      "--command-log", "--seconds"}));
+                                      "--command-log", "--seconds", "--record"}));
   if (!args.positional().empty()) throw cli::UsageError("unexpected argument " + args.positional()[0]);
   ground::StationOptions o;
   o.domain = tool_domain(args, kCommandingIdentity);
@@ -67,8 +69,28 @@ int cmd_ground(const std::vector<std::string>& argv) {
   const std::string token_file = args.get_or("--token-file", "");
   if (!token_file.empty() && !o.token.empty()) write_token_file(token_file, o.token);
 
+  // The archive first: a directory that exists is refused before anything listens.
+  std::unique_ptr<ground::archive::DirfileRecorder> recorder;
+  if (const auto dir = args.get("--record")) {
+    try {
+      recorder = std::make_unique<ground::archive::DirfileRecorder>(*dir);
+    } catch (const std::runtime_error& e) {
+      throw cli::UsageError(std::string("--record: ") + e.what());
+    }
+    o.on_sample = [r = recorder.get()](const dds::FlatSample& s) { r->record(s); };
+    o.on_command = [r = recorder.get()](const nlohmann::json& entry) {
+      ground::archive::CommandRecord c;
+      c.utc_ns = static_cast<int64_t>(entry.value("t", 0.0) * 1e9);
+      c.who = entry.value("who", "");
+      c.what = entry["what"].dump();
+      const auto& a = entry["answer"];
+      c.answer = a.value("status", "") + (a.value("reason", "").empty() ? "" : ": " + a.value("reason", ""));
+      r->command_log(c);
+    };
+  }
+
   process::install_stop_handlers();
-  ground::Station station(o);
+  auto station = std::make_unique<ground::Station>(o);
   const std::string page = page_address(o.listen);
   if (o.token.empty()) {
     std::printf("ground: domain %d, page %s (read-only)\n", o.domain.id, page.c_str());
@@ -86,11 +108,20 @@ int cmd_ground(const std::vector<std::string>& argv) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     if (monotonic_ns() >= next_progress) {
       next_progress += 10'000'000'000;
-      std::printf("%s\n", station.progress_line().c_str());
+      std::printf("%s\n", station->progress_line().c_str());
       std::fflush(stdout);
     }
   }
-  std::printf("%s\nground: stopped\n", station.progress_line().c_str());
+  std::printf("%s\n", station->progress_line().c_str());
+  station.reset();  // its feed hands the recorder no more samples
+  if (recorder) {
+    recorder->close();
+    const auto c = recorder->counts();
+    std::printf("ground: archive %s: %zu topics, %llu samples, %.2f MB%s%s\n", recorder->dir().c_str(), c.topics,
+                static_cast<unsigned long long>(c.samples), static_cast<double>(c.bytes) / 1e6,
+                c.first_error.empty() ? "" : "; writing failed: ", c.first_error.c_str());
+  }
+  std::printf("ground: stopped\n");
   return 0;
 }
 

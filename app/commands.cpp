@@ -228,7 +228,7 @@ const std::vector<Command>& commands() {
        "  --domain N    DDS domain (default 218); the namespaces are named after it",
        cmd_soak},
       {"ground", "the ground station: a live dashboard in the browser, alarms, commanding with a token",
-       "usage: gondola ground [--domain N] [--listen ADDR:PORT] [--limits FILE] [--deployment FILE]\n"
+       "usage: gondola ground [--domain N] [--listen ADDR:PORT] [--record DIR] [--limits FILE] [--deployment FILE]\n"
        "                      [--token-file FILE | --read-only] [--command-log FILE] [--web-root DIR] [--seconds S]\n"
        "  reads the domain's telemetry (tlm/*) and health topics (heartbeats, task timing, DDS links,\n"
        "  events, acknowledgements) and serves the dashboard at http://ADDR:PORT/ (default\n"
@@ -240,6 +240,8 @@ const std::vector<Command>& commands() {
        "                     that latch until acknowledged\n"
        "  --deployment FILE  the deployment running: its components' own checks vet parameter sets and\n"
        "                     fill the forms' ranges\n"
+       "  --record DIR       the archive as `gondola record` writes it (getdata dirfile, kst2 plots it live),\n"
+       "                     with the command log (DIR/commands.log)\n"
        "  --command-log FILE every command (who, what, when, answer), one JSON object a line\n"
        "  --seconds S        stop after S seconds (default: until Ctrl-C). ground/README.md",
        cmd_ground},

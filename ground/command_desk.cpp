@@ -87,8 +87,8 @@ json parameter_form(const ParameterInfo& p, const Parameters& values) {
 }  // namespace
 
 CommandDesk::CommandDesk(const dds::Domain& domain, const std::optional<DeploymentSpec>& deployment,
-                         const std::string& log_path)
-    : domain_(domain), commander_(std::make_unique<dds::Commander>(domain)) {
+                         const std::string& log_path, LogSink also_log)
+    : domain_(domain), commander_(std::make_unique<dds::Commander>(domain)), also_log_(std::move(also_log)) {
   if (deployment)
     for (const auto& p : deployment->processes)
       for (const auto& t : p.tasks)
@@ -256,6 +256,7 @@ void CommandDesk::log(const json& entry) {
     std::fprintf(log_file_, "%s\n", entry.dump().c_str());
     std::fflush(log_file_);
   }
+  if (also_log_) also_log_(entry);
   new_entries_.push_back(entry);
 }
 

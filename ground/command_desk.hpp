@@ -3,6 +3,7 @@
 // declarations), a command from the page read and checked, sent over DDS and answered with the
 // component's acknowledgement, and the command log (who, what, when, answer).
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -28,8 +29,11 @@ class CommandDesk {
  public:
   // `deployment` (optional) names the components: parameter sets are then checked by a copy of
   // the component itself before they are sent (its own ranges and reasons, not a second table).
-  // `log_path` (optional): the command log, one JSON object a line.
-  CommandDesk(const dds::Domain& domain, const std::optional<DeploymentSpec>& deployment, const std::string& log_path);
+  // `log_path` (optional): the command log, one JSON object a line; `also_log` (optional) hears
+  // every entry too (the archive's commands.log).
+  using LogSink = std::function<void(const nlohmann::json& entry)>;
+  CommandDesk(const dds::Domain& domain, const std::optional<DeploymentSpec>& deployment, const std::string& log_path,
+              LogSink also_log = {});
   ~CommandDesk();
 
   // hello.commands (ground/README.md).
@@ -51,6 +55,7 @@ class CommandDesk {
   std::map<std::string, std::unique_ptr<Component>> components_;
   std::string modes_, pivot_, elevation_;  // the command targets' component names  // name -> a copy, for checks and forms
   std::FILE* log_file_ = nullptr;
+  LogSink also_log_;
   std::mutex log_mutex_;  // the log's own: the page's updates never wait for an acknowledgement
   std::vector<nlohmann::json> new_entries_;
 };

@@ -90,7 +90,7 @@ struct Station::Impl {
   explicit Impl(StationOptions o)
       : options(std::move(o)),
         model(options.limits_file.empty() ? std::map<std::string, Limit>{} : read_limits(options.limits_file)),
-        desk(options.domain, options.deployment, options.command_log),
+        desk(options.domain, options.deployment, options.command_log, options.on_command),
         feed(options.domain, "gondola ground", ground_reads, [this](const std::string& topic, const std::string& why) {
           std::lock_guard<std::mutex> lock(mutex);
           skipped.emplace_back(topic + ": " + why);

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "runtime/deployment.hpp"
 #include "runtime/dds/domain.hpp"
 #include "runtime/dds/telemetry_feed.hpp"
@@ -23,6 +25,8 @@ struct StationOptions {
   std::string token;                      // empty: read-only, every command refused with 403
   // Every sample, as the feed delivered it (the archive's recorder), on the feed's thread.
   std::function<void(const dds::FlatSample&)> on_sample;
+  // Every line of the command log (who, what, when, answer) as it is written.
+  std::function<void(const nlohmann::json&)> on_command;
 };
 
 class Station {
