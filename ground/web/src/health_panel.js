@@ -4,6 +4,7 @@
 import { el, byId, setRows } from './dom.js';
 import { age, fixed } from './format.js';
 import { statusAge, STATUS_STALE_S } from './freshness.js';
+import { lostInstances } from './process_instances.js';
 
 // Heartbeats come at 4 Hz: three missed ones and the process is late (it is lost at 1.5 s).
 const HEARTBEAT_LATE_S = 0.75;
@@ -25,7 +26,11 @@ export function renderHealth(store) {
   header.textContent = status ? (statusOld ? `STALE: no status for ${age(sinceStatus)}` : '') : 'waiting for status';
   if (!status) return;
 
-  setRows(byId('processes').tBodies[0], (status.processes || []).map((p) => {
+  const replaced = lostInstances().map((l) => el('tr', { dataset: { process: l.name, state: 'lost', pid: String(l.pid) }, 'data-testid': `process-${l.name}-lost` },
+    el('td', {}, l.name, el('span', { class: 'pid' }, ` ${l.pid}`)),
+    el('td', { class: 'state' }, 'LOST'),
+    el('td', { colspan: 5 }, `restarted as pid ${l.replacedBy} ${age(l.ago_s)} ago (it had run ${age(l.uptime_s)})`)));
+  setRows(byId('processes').tBodies[0], [...(status.processes || []).map((p) => {
     const state = processState(p, statusOld);
     return el('tr', { dataset: { process: p.name, state }, 'data-testid': `process-${p.name}` },
       el('td', {}, p.name, el('span', { class: 'pid' }, ` ${p.pid ?? ''}`)),
@@ -35,7 +40,7 @@ export function renderHealth(store) {
       el('td', { class: p.restarts ? 'warn' : '' }, p.restarts ?? 0),
       el('td', {}, age(p.uptime_s)),
       el('td', { class: p.fault || p.safe ? 'warn' : '' }, `${p.fault ?? 0}/${p.safe ?? 0}`));
-  }));
+  }), ...replaced]);
 
   setRows(byId('tasks').tBodies[0], (status.tasks || []).map((t) => {
     const state = rowState(t.stale, statusOld);

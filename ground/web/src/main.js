@@ -12,6 +12,7 @@ import { PhasePlot } from './phase_plot.js';
 import { PlotView } from './plot_view.js';
 import { TIME_PLOTS, PHASE_PLOT } from './plot_definitions.js';
 import { renderHealth } from './health_panel.js';
+import { trackProcessInstances } from './process_instances.js';
 import { renderLimits } from './limits_panel.js';
 import { initAlarms, renderAlarms } from './alarms_panel.js';
 import { initEventLog, addEvent, renderEventLog } from './event_log.js';
@@ -49,7 +50,7 @@ initEventLog();
 store.on('hello', () => buildCommandForms(store, addLocalAnswer));
 store.on('event', (event) => addEvent(event));
 store.on('command', (message) => addServerEntry(message.entry || message));
-store.on('status', () => { renderHealth(store); renderLimits(store); renderAlarms(store, refreshAll); });
+store.on('status', (status) => { trackProcessInstances(status); renderHealth(store); renderLimits(store); renderAlarms(store, refreshAll); });
 
 function addLocalAnswer(answer) { if (answer.local) addLocalEntry(answer); }
 

@@ -245,14 +245,14 @@ async function pcmGoesStaleAndLost(page) {
     watch.timer = setInterval(() => {
       const values = [...document.querySelectorAll(selector)];
       if (watch.staleMs === null && values.length && values.every((e) => e.dataset.state === 'stale')) watch.staleMs = performance.now();
-      const row = document.querySelector('[data-process="pcm"]');
-      if (watch.lostMs === null && row?.dataset.state === 'lost') watch.lostMs = performance.now();
+      // the server's lost, or the page's row of an instance replaced by a restart
+      if (watch.lostMs === null && document.querySelector('[data-process="pcm"][data-state="lost"]')) watch.lostMs = performance.now();
     }, 20);
   }, options.pcmTopics);
   // The command names its process itself (the side that started the deployment knows the pid):
   // a pid read off the page would be whatever wrote a heartbeat named pcm on the domain.
   const command = options.killPcmCmd;
-  const killedAt = await page.evaluate(() => performance.now());
+  const killedAt = await page.evaluate(() => (window.__pcmWatch.killedAt = performance.now()));
   const killed = spawnSync('sh', ['-c', command], { encoding: 'utf8', timeout: 5000 });
   if (killed.status !== 0) throw new Error(`the kill command "${command}" failed (${killed.status}): ${killed.stderr || killed.error}`);
   log(`killed pcm with: ${command}`);
@@ -261,8 +261,9 @@ async function pcmGoesStaleAndLost(page) {
     return w.staleMs !== null && w.lostMs !== null ? { staleMs: w.staleMs, lostMs: w.lostMs, values: w.values } : null;
   }, null, 8000, 'pcm did not turn both stale and lost', () => {
     const w = window.__pcmWatch;
-    const row = document.querySelector('[data-process="pcm"]');
-    return `values stale: ${w.staleMs !== null}, process lost: ${w.lostMs !== null} (now ${row?.dataset.state}: ${row?.textContent})`;
+    const rows = [...document.querySelectorAll('[data-process="pcm"]')].map((r) => `${r.dataset.state}: ${r.textContent}`).join(' | ');
+    const stale = w.staleMs === null ? 'never' : `after ${((w.staleMs - w.killedAt) / 1000).toFixed(2)} s`;
+    return `values stale ${stale}, process lost ${w.lostMs === null ? 'never' : 'yes'} (pcm rows: ${rows})`;
   }).catch(async (error) => {
     await page.evaluate(() => clearInterval(window.__pcmWatch.timer));
     throw error;
