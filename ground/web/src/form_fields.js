@@ -6,7 +6,8 @@ export function fieldInput(field) {
   const common = { name: field.name, 'data-field': field.name };
   switch (field.type) {
     case 'choice':
-      return el('select', common, (field.choices || []).map((c) => el('option', { value: c }, c)));
+      // no preselected choice: the first one is not necessarily what the system is doing now
+      return el('select', common, el('option', { value: '' }, 'choose…'), (field.choices || []).map((c) => el('option', { value: c }, c)));
     case 'bool':
       return el('input', { ...common, type: 'checkbox', checked: field.default === true });
     case 'text':
@@ -30,7 +31,8 @@ export function setInput(input, field, value) {
 // {value} to send, {skip: true} for an empty optional number, or {error} saying what is wrong.
 export function readInput(input, field) {
   if (field.type === 'bool') return { value: input.checked };
-  if (field.type === 'choice' || field.type === 'text') return { value: input.value };
+  if (field.type === 'choice') return input.value === '' ? { error: `choose a ${field.name}` } : { value: input.value };
+  if (field.type === 'text') return { value: input.value };
   const text = input.value.trim();
   if (text === '') return { skip: true };
   const value = Number(text);

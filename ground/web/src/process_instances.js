@@ -12,6 +12,8 @@ let lost = [];             // {name, pid, replacedBy, uptime_s, atMs}
 export function trackProcessInstances(status) {
   for (const p of status?.processes || []) {
     const before = current.get(p.name);
+    // a pid already replaced does not come back: a late sample of the dead instance, not a restart
+    if (lost.some((l) => l.name === p.name && l.pid === p.pid)) continue;
     if (before && p.pid && before.pid && before.pid !== p.pid) {
       lost.push({ name: p.name, pid: before.pid, replacedBy: p.pid, uptime_s: before.uptime_s, atMs: performance.now() });
       const mine = lost.filter((l) => l.name === p.name);
