@@ -37,7 +37,9 @@ export function buildCommandForms(store, onAnswer) {
       labels.set(field.name, label);
       return label;
     });
-    const form = el('form', { class: `command${command.dangerous ? ' dangerous' : ''}`, dataset: { command: key, kind: command.kind }, 'data-testid': `command-${key}` },
+    // novalidate: the browser's own range check would block the submit silently (a tooltip at
+    // most); the page's check says what is wrong next to the form
+    const form = el('form', { novalidate: true, class: `command${command.dangerous ? ' dangerous' : ''}`, dataset: { command: key, kind: command.kind }, 'data-testid': `command-${key}` },
       el('fieldset', {}, el('legend', {}, command.label || key, command.dangerous ? el('span', { class: 'danger-mark' }, ' ⚠') : null),
         rows, el('button', { type: 'submit' }, 'send'), result));
     const entry = { command, form, inputs, labels, result, key, touched: false };

@@ -12,11 +12,13 @@ export function decimateMinMax(xs, ys, xMin, xMax, buckets) {
   const outX = [];
   const outY = ys.map(() => []);
   const width = (xMax - xMin) / buckets;
+  // the sample exactly at xMax belongs to the last bucket, not one past it
+  const bucketOf = (x) => Math.min(buckets - 1, Math.floor((x - xMin) / width));
   let i = first;
   while (i < end) {
-    const bucket = Math.floor((xs[i] - xMin) / width);
+    const bucket = bucketOf(xs[i]);
     let j = i;
-    while (j < end && Math.floor((xs[j] - xMin) / width) === bucket) j++;
+    while (j < end && bucketOf(xs[j]) === bucket) j++;
     if (j - i <= 2) {
       for (let k = i; k < j; k++) {
         outX.push(xs[k]);

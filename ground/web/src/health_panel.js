@@ -53,7 +53,13 @@ export function renderHealth(store) {
       el('td', { class: 'age' }, age(t.age_s)));
   }));
 
-  setRows(byId('links').tBodies[0], (status.links || []).map((l) => {
+  // ~50 links in a deployment: by default only those losing samples or stale, and a count of the rest
+  const links = status.links || [];
+  const troubled = (l) => l.lost > 0 || l.stale || statusOld;
+  const showAll = byId('links-all').checked;
+  const problems = links.filter(troubled).length;
+  byId('links-summary').textContent = `${links.length} links, ${problems} losing samples or stale${showAll || problems ? '' : ': all fine'}`;
+  setRows(byId('links').tBodies[0], links.filter((l) => showAll || troubled(l)).map((l) => {
     const state = rowState(l.stale, statusOld);
     return el('tr', { dataset: { link: `${l.process}/${l.topic}/${l.direction}`, state } },
       el('td', {}, l.process), el('td', {}, l.topic), el('td', {}, l.direction),

@@ -45,6 +45,7 @@ byId('plot-live').addEventListener('click', () => view.goLive());
 view.onChange(() => { byId('plot-live').dataset.live = String(view.live); drawPlots(); });
 
 initAlarms(() => refreshAll());
+byId('links-all').addEventListener('change', () => renderHealth(store));
 initEventLog();
 
 store.on('hello', () => buildCommandForms(store, addLocalAnswer));
