@@ -25,6 +25,8 @@ export function renderHealth(store) {
   header.dataset.state = status ? (statusOld ? 'stale' : 'live') : 'none';
   header.textContent = status ? (statusOld ? `STALE: no status for ${age(sinceStatus)}` : '') : 'waiting for status';
   if (!status) return;
+  // the status's ages were true when it was sent: add the time since, so a frozen status ages on
+  const since = (seconds) => (Number.isFinite(seconds) ? seconds + sinceStatus : seconds);
 
   const replaced = lostInstances().map((l) => el('tr', { dataset: { process: l.name, state: 'lost', pid: String(l.pid) }, 'data-testid': `process-${l.name}-lost` },
     el('td', {}, l.name, el('span', { class: 'pid' }, ` ${l.pid}`)),
@@ -35,10 +37,10 @@ export function renderHealth(store) {
     return el('tr', { dataset: { process: p.name, state }, 'data-testid': `process-${p.name}` },
       el('td', {}, p.name, el('span', { class: 'pid' }, ` ${p.pid ?? ''}`)),
       el('td', { class: 'state' }, state === 'lost' ? 'LOST' : state === 'stale' ? 'STALE' : 'live'),
-      el('td', {}, age(p.heartbeat_age_s)),
+      el('td', {}, age(since(p.heartbeat_age_s))),
       el('td', {}, p.realtime ? 'yes' : 'no'),
       el('td', { class: p.restarts ? 'warn' : '' }, p.restarts ?? 0),
-      el('td', {}, age(p.uptime_s)),
+      el('td', {}, age(since(p.uptime_s))),
       el('td', { class: p.fault || p.safe ? 'warn' : '' }, `${p.fault ?? 0}/${p.safe ?? 0}`));
   }), ...replaced]);
 
@@ -50,7 +52,7 @@ export function renderHealth(store) {
       el('td', {}, `${fixed(t.lateness_p99_us, 1)} µs`),
       el('td', {}, `${fixed(t.exec_p99_us, 1)} µs`),
       el('td', { class: t.slips ? 'warn' : '' }, t.slips ?? 0),
-      el('td', { class: 'age' }, age(t.age_s)));
+      el('td', { class: 'age' }, age(since(t.age_s))));
   }));
 
   // ~50 links in a deployment: by default only those losing samples or stale, and a count of the rest
@@ -65,13 +67,13 @@ export function renderHealth(store) {
       el('td', {}, l.process), el('td', {}, l.topic), el('td', {}, l.direction),
       el('td', {}, l.samples ?? '—'),
       el('td', { class: l.lost ? 'warn' : '' }, l.lost ?? 0),
-      el('td', { class: 'age' }, age(l.age_s)));
+      el('td', { class: 'age' }, age(since(l.age_s))));
   }));
 
   setRows(byId('topics').tBodies[0], (status.topics || []).map((t) => {
     const state = rowState(t.stale, statusOld);
     return el('tr', { dataset: { topicRow: t.topic, state } },
       el('td', {}, t.topic), el('td', {}, `${fixed(t.rate_hz, 1)} Hz`), el('td', {}, t.count ?? '—'),
-      el('td', { class: 'age' }, age(t.age_s)));
+      el('td', { class: 'age' }, age(since(t.age_s))));
   }));
 }

@@ -14,7 +14,7 @@ export function renderLimits(store) {
     const level = !c ? 'none' : statusOld ? 'stale' : c.stale ? 'stale' : c.level;
     return el('tr', { dataset: { channel: limit.channel, level } },
       el('td', {}, limit.channel),
-      el('td', {}, c ? `${fixed(c.value, 3)} ${limit.unit || ''}` : '—', level === 'stale' && c ? el('span', { class: 'age' }, ` ${age(c.age_s)}`) : null),
+      el('td', {}, c ? `${fixed(c.value, 3)} ${limit.unit || ''}` : '—', level === 'stale' && c ? el('span', { class: 'age' }, ` ${age(c.age_s + statusAge(store))}`) : null),
       el('td', { class: 'level' }, level),
       el('td', {}, bounds(limit.yellow_low, limit.yellow_high)),
       el('td', {}, bounds(limit.red_low, limit.red_high)));
