@@ -167,8 +167,10 @@ async function commandForm(page, key) {
 // Submits a form and waits for the component's answer next to it; returns the answer's text.
 async function sendForm(page, form, expectStatus, timeoutMs = 15000) {
   const answer = form.locator('.command-answer');
-  await form.locator('button[type="submit"]').click();
   const key = await form.getAttribute('data-command');
+  // the same form answered before: forget that answer, so only this command's can pass
+  await answer.evaluate((a) => { a.dataset.status = 'none'; });
+  await form.locator('button[type="submit"]').click();
   await waitInPage(page, (k) => {
     const a = document.querySelector(`form[data-command="${k}"] .command-answer`);
     return a && !['none', 'pending'].includes(a.dataset.status);
