@@ -43,6 +43,11 @@ json layout_json(const dds::TopicLayout& l) {
   return {{"type", "layout"}, {"topic", l.topic}, {"type_name", l.type}, {"numbers", l.numbers}, {"texts", l.texts}};
 }
 
+json event_json(const EventEntry& e) {
+  return {{"type", "event"}, {"t", e.utc_s}, {"process", e.process}, {"component", e.component},
+          {"severity", e.severity}, {"key", e.key}, {"text", e.text}, {"count", e.count}};
+}
+
 json enums_json() {
   return {{"gondola::msg::ModeStatus.mode", {"stop", "goto", "sine_scan", "science_scan"}}};
 }
@@ -169,15 +174,21 @@ struct Station::Impl {
                          {"numbers", std::move(b.numbers)}, {"texts", std::move(b.texts)}});
           b = Batch{};
         }
-        for (const EventEntry& e : model.take_events())
-          out.push_back({{"type", "event"}, {"t", e.utc_s}, {"process", e.process}, {"component", e.component},
-                         {"severity", e.severity}, {"key", e.key}, {"text", e.text}, {"count", e.count}});
+        for (const EventEntry& e : model.take_events()) out.push_back(event_json(e));
       }
       for (json& entry : desk.take_log()) out.push_back({{"type", "command"}, {"entry", std::move(entry)}});
-      if (monotonic_ns() >= next_status) {
-        next_status += kStatusEveryNs;
-        out.push_back(status_now());
+      // Every 0.5 s, and at once when a process or an alarm changed (a process restarted within
+      // a second is lost for less than a status period).
+      const std::vector<std::string> discovered = feed.processes();
+      bool due = monotonic_ns() >= next_status;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        model.refresh(monotonic_ns(), utc_now_s(), discovered);
+        due = due || model.changes() != pushed_changes;
+        pushed_changes = model.changes();
+        if (due) out.push_back(model.status_json(monotonic_ns(), utc_now_s()));
       }
+      if (due) next_status = monotonic_ns() + kStatusEveryNs;
       broadcast(out);
     }
   }
@@ -269,6 +280,10 @@ struct Station::Impl {
     const json state = s.state_json();
     std::vector<std::string> first = {state["hello"].dump()};
     for (const json& l : state["layouts"]) first.push_back(l.dump());
+    {
+      std::lock_guard<std::mutex> lock(s.mutex);
+      for (const EventEntry& e : s.model.event_history()) first.push_back(event_json(e).dump(-1, ' ', false, json::error_handler_t::replace));
+    }
     first.push_back(state["status"].dump(-1, ' ', false, json::error_handler_t::replace));
     std::lock_guard<std::mutex> lock(s.clients_mutex);
     for (const std::string& t : first) mg_websocket_write(conn, MG_WEBSOCKET_OPCODE_TEXT, t.data(), t.size());
@@ -294,6 +309,7 @@ struct Station::Impl {
   std::vector<const dds::TopicLayout*> layouts, new_layouts;
   std::vector<std::string> skipped;
   uint64_t samples = 0;
+  uint64_t pushed_changes = 0;  // the model's changes() when the last status went out
   std::mutex clients_mutex;
   std::set<mg_connection*> clients;
   std::atomic<bool> stopping{false};
