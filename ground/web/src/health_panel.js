@@ -28,11 +28,18 @@ export function renderHealth(store) {
   // the status's ages were true when it was sent: add the time since, so a frozen status ages on
   const since = (seconds) => (Number.isFinite(seconds) ? seconds + sinceStatus : seconds);
 
-  const replaced = lostInstances().map((l) => el('tr', { dataset: { process: l.name, state: 'lost', pid: String(l.pid) }, 'data-testid': `process-${l.name}-lost` },
+  const replaced = lostInstances(status).map((l) => el('tr', { dataset: { process: l.name, state: 'lost', pid: String(l.pid) }, 'data-testid': `process-${l.name}-lost` },
     el('td', {}, l.name, el('span', { class: 'pid' }, ` ${l.pid}`)),
     el('td', { class: 'state' }, 'LOST'),
     el('td', { colspan: 5 }, `restarted as pid ${l.replacedBy} ${age(l.ago_s)} ago (it had run ${age(l.uptime_s)})`)));
   setRows(byId('processes').tBodies[0], [...(status.processes || []).map((p) => {
+    if (p.ended) {
+      return el('tr', { dataset: { process: p.name, state: 'lost', pid: String(p.pid), ended: 'true' }, 'data-testid': `process-${p.name}-ended` },
+        el('td', {}, p.name, el('span', { class: 'pid' }, ` ${p.pid ?? ''}`)),
+        el('td', { class: 'state' }, 'LOST'),
+        el('td', {}, age(since(p.heartbeat_age_s))),
+        el('td', { colspan: 4 }, `ended: a new ${p.name} replaced it (it had run ${age(p.uptime_s)})`));
+    }
     const state = processState(p, statusOld);
     return el('tr', { dataset: { process: p.name, state }, 'data-testid': `process-${p.name}` },
       el('td', {}, p.name, el('span', { class: 'pid' }, ` ${p.pid ?? ''}`)),

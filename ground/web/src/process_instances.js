@@ -2,7 +2,7 @@
 // may send its first new heartbeat before the server's 1.5 s timeout, so the server never calls
 // it lost: it just reports a new pid under the same name. The instance that died is still lost,
 // and the operator should see that it was: the page keeps a row for it (LOST, replaced by the new
-// pid) for a minute after the replacement.
+// pid) for a minute after the replacement, unless the server lists that incarnation itself.
 const KEEP_MS = 60_000;
 const KEEP_PER_NAME = 3; // two deployments on one domain would flap pids: do not fill the table
 
@@ -11,6 +11,7 @@ let lost = [];             // {name, pid, replacedBy, uptime_s, atMs}
 
 export function trackProcessInstances(status) {
   for (const p of status?.processes || []) {
+    if (p.ended) continue; // the server's own row of an ended incarnation
     const before = current.get(p.name);
     // a pid already replaced does not come back: a late sample of the dead instance, not a restart
     if (lost.some((l) => l.name === p.name && l.pid === p.pid)) continue;
@@ -23,9 +24,11 @@ export function trackProcessInstances(status) {
   }
 }
 
-// The replaced instances still to show, newest first, with how long ago each was replaced.
-export function lostInstances() {
+// The replaced instances still to show, newest first, with how long ago each was replaced; not
+// those the server lists itself (`"ended":true`, ground/README.md), which say the same.
+export function lostInstances(status) {
   const now = performance.now();
   lost = lost.filter((l) => now - l.atMs < KEEP_MS);
-  return lost.slice().reverse().map((l) => ({ ...l, ago_s: (now - l.atMs) / 1000 }));
+  const listed = new Set((status?.processes || []).filter((p) => p.ended).map((p) => `${p.name}/${p.pid}`));
+  return lost.filter((l) => !listed.has(`${l.name}/${l.pid}`)).reverse().map((l) => ({ ...l, ago_s: (now - l.atMs) / 1000 }));
 }
