@@ -13,7 +13,7 @@ export function renderLimits(store) {
     const c = channels.get(limit.channel);
     const level = !c ? 'none' : statusOld ? 'stale' : c.stale ? 'stale' : c.level;
     return el('tr', { dataset: { channel: limit.channel, level } },
-      el('td', {}, limit.channel),
+      el('td', { class: 'channel' }, limit.channel),
       el('td', {}, c ? `${fixed(c.value, 3)} ${limit.unit || ''}` : '—', level === 'stale' && c ? el('span', { class: 'age' }, ` ${age(c.age_s + statusAge(store))}`) : null),
       el('td', { class: 'level' }, level),
       el('td', {}, bounds(limit.yellow_low, limit.yellow_high)),
