@@ -12,6 +12,7 @@ import { PhasePlot } from './phase_plot.js';
 import { PlotView } from './plot_view.js';
 import { TIME_PLOTS, PHASE_PLOT } from './plot_definitions.js';
 import { renderHealth } from './health_panel.js';
+import { trackProcessInstances } from './process_instances.js';
 import { renderLimits } from './limits_panel.js';
 import { initAlarms, renderAlarms } from './alarms_panel.js';
 import { initEventLog, addEvent, renderEventLog } from './event_log.js';
@@ -44,12 +45,13 @@ byId('plot-live').addEventListener('click', () => view.goLive());
 view.onChange(() => { byId('plot-live').dataset.live = String(view.live); drawPlots(); });
 
 initAlarms(() => refreshAll());
+byId('links-all').addEventListener('change', () => renderHealth(store));
 initEventLog();
 
 store.on('hello', () => buildCommandForms(store, addLocalAnswer));
 store.on('event', (event) => addEvent(event));
 store.on('command', (message) => addServerEntry(message.entry || message));
-store.on('status', () => { renderHealth(store); renderLimits(store); renderAlarms(store, refreshAll); });
+store.on('status', (status) => { trackProcessInstances(status); renderHealth(store); renderLimits(store); renderAlarms(store, refreshAll); });
 
 function addLocalAnswer(answer) { if (answer.local) addLocalEntry(answer); }
 
