@@ -96,11 +96,11 @@ nlohmann::json state() {
 class GroundStation : public ::testing::Test {
  public:
   static void SetUpTestSuite() {
+    std::filesystem::remove_all(artifacts());  // the command log appends: start it empty
     std::filesystem::create_directories(artifacts());
     launch_ = new Child({kGondola, "launch", kSource + "/deploy/sim-distributed.xml", "--scenario", "sine-scan-short",
                          "--duration", "240", "--domain", kDomain, "--out", artifacts() + "/launch"},
                         artifacts() + "/launch.log");
-    std::filesystem::remove(token_file());
     ground_ = new Child({kGondola, "ground", "--domain", kDomain, "--listen", "127.0.0.1:18157", "--limits",
                          kSource + "/ground/web/test/dashboard-limits.xml", "--deployment",
                          kSource + "/deploy/sim-distributed.xml", "--token-file", token_file(), "--command-log",
