@@ -62,3 +62,8 @@ gondola_integration_test(lockstep_test TIMEOUT 300 LIBS nlohmann_json::nlohmann_
 # measured, and the deployment's real-time processes should have the machine.
 gondola_integration_test(record_replay_test TIMEOUT 300 LIBS gondola_ground_archive nlohmann_json::nlohmann_json
                          PROPERTIES RUN_SERIAL TRUE)
+
+# The ground station: gondola launch of deploy/sim-distributed.xml, gondola ground beside it, its
+# HTTP commanding and the dashboard in headless Chromium (DDS domain 57, port 18157).
+gondola_integration_test(ground_station_test TIMEOUT 400 LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(ground_station_test PRIVATE GONDOLA_BUILD_DIR="${CMAKE_BINARY_DIR}")
