@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <set>
+#include <string>
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
@@ -34,6 +35,13 @@ void sleep_until(int64_t deadline_ns) {
   }
 }
 
+// "40.3": seconds as an operator types them back.
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", s);
+  return buf;
+}
+
 }  // namespace
 
 int cmd_replay(const std::vector<std::string>& argv) {
@@ -57,9 +65,9 @@ int cmd_replay(const std::vector<std::string>& argv) {
   const double to_s = args.number_in("--to", length_s, 0.0, 1e9);
   if (from_s > length_s)
     throw cli::UsageError("--from " + args.get_or("--from", "") + " is beyond the archive's end: it lasts " +
-                          std::to_string(length_s) + " s (--from and --to count from its start)");
+                          seconds_text(length_s) + " s (--from and --to count from its start)");
   if (to_s <= from_s)
-    throw cli::UsageError("--to " + args.get_or("--to", "") + " must be after --from " + std::to_string(from_s) +
+    throw cli::UsageError("--to " + args.get_or("--to", "") + " must be after --from " + seconds_text(from_s) +
                           " (seconds from the archive's start)");
   const int64_t from_ns = archive->first_utc_ns() + static_cast<int64_t>(from_s * 1e9);
   const int64_t to_ns = archive->first_utc_ns() + static_cast<int64_t>(to_s * 1e9);
@@ -68,8 +76,8 @@ int cmd_replay(const std::vector<std::string>& argv) {
   const auto last = std::upper_bound(first, all.end(), to_ns,
                                      [](int64_t t, const dds::FlatSample& s) { return t < s.arrival_utc_ns; });
   if (first == last)
-    throw cli::UsageError("no sample between " + std::to_string(from_s) + " s and " + std::to_string(to_s) +
-                          " s of the archive (it lasts " + std::to_string(length_s) + " s)");
+    throw cli::UsageError("no sample between " + seconds_text(from_s) + " s and " + seconds_text(to_s) +
+                          " s of the archive (it lasts " + seconds_text(length_s) + " s)");
 
   install_stop_handlers();
   dds::TelemetryPublisher publisher(domain, "gondola replay");
