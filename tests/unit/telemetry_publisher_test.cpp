@@ -9,6 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runtime/dds/dynamic_flat.hpp"
+#include "runtime/dds/dynamic_json.hpp"
+#include "runtime/dds/glue.hpp"
 #include "runtime/dds/telemetry_feed.hpp"
 #include "runtime/dds/tools.hpp"
 
@@ -81,6 +84,56 @@ TEST(TelemetryPublisher, NamesWhatItCannotPublish) {
               HasSubstr("not a char array"));
   EXPECT_THAT(error({"gondola/heartbeat", "gondola::msg::Heartbeat", false, {"process_name[40]"}, {}}),
               HasSubstr("beyond the array's 32 elements"));
+}
+
+// What a replay publishes is what the feed flattened: every member path of every message type.
+TEST(TelemetryPublisher, DeclaresTheFeedsLayoutOfEveryMessageType) {
+  register_type_objects();
+  TelemetryPublisher publisher(kDomain, "test-replay");
+  int declared = 0;
+  for (const auto& type_name : glue_type_names()) {
+    TopicLayout layout{"test/type" + std::to_string(declared), type_name, false, {}, {}};
+    const auto type = dynamic_type_of(type_name);
+    ASSERT_TRUE(type) << type_name;
+    flat_layout(type, layout.numbers, layout.texts);
+    EXPECT_NO_THROW(publisher.declare(layout)) << type_name;
+    EXPECT_NO_THROW(publisher.publish(layout.topic, std::vector<double>(layout.numbers.size(), 1.0),
+                                      std::vector<std::string>(layout.texts.size(), "x")))
+        << type_name;
+    ++declared;
+  }
+  EXPECT_GT(declared, 20);
+}
+
+// The replay's writer against the ground's reader: the feed hands back the numbers and texts.
+TEST(TelemetryPublisher, TheFeedReadsBackWhatItPublished) {
+  TelemetryFeed feed(kDomain, "test-ground", [](const std::string& t) { return t == "gondola/heartbeat"; });
+  const TopicLayout heartbeat{"gondola/heartbeat",
+                              "gondola::msg::Heartbeat",
+                              true,
+                              {"header.seq", "header.stamp_ns", "pid", "count", "uptime_s", "realtime",
+                               "components_fault", "components_safe"},
+                              {"process_name", "first_fault_component", "first_fault_key"}};
+  const std::vector<double> numbers = {11, -22, 33, 44, 5.5, 1, 7, 8};
+  const std::vector<std::string> texts = {"pcm", "az", "rate_limit"};
+  TelemetryPublisher publisher(kDomain, "test-replay");
+  publisher.declare(heartbeat);
+  bool seen = false;
+  for (int tries = 0; tries < 200 && !seen; ++tries) {
+    publisher.publish(heartbeat.topic, numbers, texts);
+    feed.poll(
+        [&](const FlatSample& s) {
+          if (seen) return;
+          seen = true;
+          EXPECT_EQ(s.layout->numbers, heartbeat.numbers);
+          EXPECT_EQ(s.layout->texts, heartbeat.texts);
+          EXPECT_EQ(s.numbers, numbers);
+          EXPECT_EQ(s.texts, texts);
+          EXPECT_EQ(s.writer_process, "test-replay");
+        },
+        0.05);
+  }
+  EXPECT_TRUE(seen) << "the feed never handed a heartbeat";
 }
 
 }  // namespace
