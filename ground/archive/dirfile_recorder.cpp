@@ -111,6 +111,7 @@ void DirfileRecorder::close() {
     std::lock_guard p(pending_mutex_);
     closed_ = true;
   }
+  dirfile_->Flush();  // the end of a recording is on disk, not only in the page cache
   dirfile_->Close();
   dirfile_.reset();
   write_metadata();  // Close() may rewrite the format file without our comments
@@ -176,7 +177,6 @@ void DirfileRecorder::write_pending() {
   }
   write_columns();
   update_reference();
-  if (dirfile_->Flush() != 0) throw std::runtime_error(std::string("getdata flush: ") + dirfile_->ErrorString());
   if (metadata_changed_) {
     write_metadata();
     metadata_changed_ = false;
@@ -304,6 +304,12 @@ void DirfileRecorder::write_columns() {
     }
     s->times.clear();
     s->frames_written += n;
+    // Closed at once, so the open files are one stream's at most, however many streams (links
+    // and tasks multiply them) and whatever the process's file limit. Closed, not flushed:
+    // Flush() would fsync every field every period (hundreds a second); the data are in the
+    // page cache, which other processes (kst2) read, and the kernel writes them back.
+    if (dirfile_->RawClose() != 0)
+      throw std::runtime_error("getdata cannot close stream " + s->entry.name + ": " + dirfile_->ErrorString());
   }
   std::lock_guard c(counts_mutex_);
   counts_.bytes += bytes;

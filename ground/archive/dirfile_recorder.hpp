@@ -48,7 +48,8 @@ class DirfileRecorder {
   void record(const dds::FlatSample& sample);
   // A command the ground sent and its answer, appended to commands.log at once.
   void command_log(const CommandRecord& command);
-  // Writes everything recorded so far and flushes the dirfile (what the thread does each period).
+  // Writes everything recorded so far into the dirfile's files (what the thread does each period):
+  // visible to other readers at once, on disk when the kernel writes it back (close() syncs).
   void flush();
   // flush(), then stops the thread and closes the dirfile; record() after close() throws.
   void close();
