@@ -199,13 +199,14 @@ DirfileRecorder::Stream& DirfileRecorder::stream_for(const Pending& p) {
   view.layout = p.layout;
   view.numbers = p.numbers;
   view.texts = p.texts;
-  std::string instance;
+  std::string instance, raw_key;
   try {
     instance = instance_of(view);
+    for (const auto& part : instance_key(view)) raw_key += part + '\n';
   } catch (const std::invalid_argument&) {
     instance = "";  // a topic of that name with another type: one stream, as any topic
   }
-  const auto key = std::make_pair(p.layout->topic, instance);
+  const auto key = std::make_pair(p.layout->topic, raw_key);
   if (auto it = stream_by_key_.find(key); it != stream_by_key_.end()) return *it->second;
 
   if (std::none_of(index_.topics.begin(), index_.topics.end(),

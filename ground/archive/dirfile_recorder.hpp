@@ -97,7 +97,7 @@ class DirfileRecorder {
   std::mutex write_mutex_;  // one write cycle at a time (the thread, flush(), close())
   ArchiveIndex index_;
   std::vector<std::unique_ptr<Stream>> streams_;
-  std::map<std::pair<std::string, std::string>, Stream*> stream_by_key_;  // (topic, instance)
+  std::map<std::pair<std::string, std::string>, Stream*> stream_by_key_;  // (topic, instance_key as sent)
   bool metadata_changed_ = false;
   std::string reference_;
   std::ofstream texts_, events_;

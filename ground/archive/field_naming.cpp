@@ -30,7 +30,7 @@ std::string text_member(const dds::FlatSample& s, const std::string& name) {
   if (i < 0 || static_cast<std::size_t>(i) >= s.texts.size())
     throw std::invalid_argument("topic " + s.layout->topic + " (" + s.layout->type + ") has no text member " + name +
                                 ", which names its instance");
-  return legal_name(s.texts[i]);
+  return s.texts[i];
 }
 
 std::string direction_text(const dds::FlatSample& s) {
@@ -44,13 +44,21 @@ std::string direction_text(const dds::FlatSample& s) {
 
 }  // namespace
 
-std::string instance_of(const dds::FlatSample& s) {
+std::vector<std::string> instance_key(const dds::FlatSample& s) {
   const std::string& topic = s.layout->topic;
-  if (topic == "gondola/heartbeat") return text_member(s, "process_name");
-  if (topic == "gondola/timing") return text_member(s, "process_name") + "__" + text_member(s, "task_name");
-  if (topic == "gondola/links")
-    return text_member(s, "process_name") + "__" + text_member(s, "topic") + "__" + direction_text(s);
-  return "";
+  if (topic == "gondola/heartbeat") return {text_member(s, "process_name")};
+  if (topic == "gondola/timing") return {text_member(s, "process_name"), text_member(s, "task_name")};
+  if (topic == "gondola/links") return {text_member(s, "process_name"), text_member(s, "topic"), direction_text(s)};
+  return {};
+}
+
+std::string instance_of(const dds::FlatSample& s) {
+  std::string out;
+  for (const auto& part : instance_key(s)) {
+    if (!out.empty()) out += "__";
+    out += legal_name(part);
+  }
+  return out;
 }
 
 std::string stream_name(const std::string& topic, const std::string& instance) {

@@ -18,6 +18,10 @@ std::string legal_name(const std::string& text);
 //   gondola/links      process_name, topic, direction    "pcm__tlm_az_telemetry__out"
 // Throws std::invalid_argument if the sample lacks a key member (a layout of another type).
 std::string instance_of(const dds::FlatSample& sample);
+// The key's members as the sample carries them (before legal_name: "a-b" and "a_b" are two
+// instances, whose names instance_of makes alike and the recorder then makes unique); empty for
+// a topic of one instance.
+std::vector<std::string> instance_key(const dds::FlatSample& sample);
 
 // A stream: one topic, or one instance of it: "tlm_az_telemetry", "gondola_heartbeat__pcm".
 std::string stream_name(const std::string& topic, const std::string& instance);

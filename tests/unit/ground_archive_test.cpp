@@ -285,6 +285,26 @@ TEST(DirfileRecorder, ItsThreadFlushesWhileTheCallerGoesOn) {
   EXPECT_EQ(seen, 10);
 }
 
+TEST(DirfileRecorder, InstancesWhoseNamesSanitizeAlikeStayApart) {
+  TempDir tmp;
+  const std::string dir = tmp.path + "/archive";
+  const dds::TopicLayout hb = heartbeat_layout();
+  {
+    DirfileRecorder r(dir, 0);
+    r.record(sample(hb, {1, 10, 0.5}, {"cam-a"}, kStartNs));
+    r.record(sample(hb, {1, 20, 0.5}, {"cam_a"}, kStartNs + 1));
+    r.record(sample(hb, {2, 20, 0.75}, {"cam_a"}, kStartNs + 2));
+  }
+  GetData::Dirfile d(dir.c_str(), GD_RDONLY);
+  EXPECT_EQ(d.EoF("gondola_heartbeat__cam_a__pid"), 1);
+  EXPECT_EQ(d.EoF("gondola_heartbeat__cam_a_2__pid"), 2);
+  EXPECT_THAT(file_text(dir + "/fields.tsv"), HasSubstr("gondola_heartbeat__cam_a_2__pid\tgondola/heartbeat\tcam_a\tpid"));
+  DirfileArchive a(dir);
+  ASSERT_EQ(a.samples().size(), 3u);
+  EXPECT_EQ(a.samples()[0].texts[0], "cam-a");
+  EXPECT_EQ(a.samples()[2].texts[0], "cam_a");
+}
+
 TEST(DirfileRecorder, NeverWritesIntoAnArchiveThatExists) {
   TempDir tmp;
   std::ofstream(tmp.path + "/format") << "/VERSION 10\n";
