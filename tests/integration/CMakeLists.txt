@@ -57,7 +57,7 @@ add_dependencies(security_test cyclone_peer rogue_commander)
 gondola_integration_test(lockstep_test TIMEOUT 300 LIBS nlohmann_json::nlohmann_json PROPERTIES RUN_SERIAL TRUE)
 
 # gondola record and gondola replay around `gondola launch` of deploy/sim-distributed.xml (60 s of
-# sine-scan-short on DDS domain 61, the replay onto 62): the archive read back with getdata against
+# sine-scan-short on DDS domain 61, the replay at twice the pace onto 62): the archive read back with getdata against
 # `gondola topic echo`, and the replay's values and spacing. RUN_SERIAL: the replay's spacing is
 # measured, and the deployment's real-time processes should have the machine.
 gondola_integration_test(record_replay_test TIMEOUT 300 LIBS gondola_ground_archive nlohmann_json::nlohmann_json

@@ -133,9 +133,9 @@ TEST(RecordReplay, TheArchiveHoldsWhatDdsDeliveredAndReplaysItAtItsPace) {
   const std::string g = kGondola + " ";
   {
     // The tools first (they wait for discovery), then the deployment: 60 s of the sine scan.
-    gondola::testing::BackgroundCommand record(g + "record --domain 61 " + archive + " --seconds 68 > " +
+    gondola::testing::BackgroundCommand record(g + "record --domain 61 " + archive + " --seconds 64 > " +
                                                (tmp / "record.log").string() + " 2>&1");
-    gondola::testing::BackgroundCommand echo(g + "topic echo tlm/az/telemetry --domain 61 --seconds 66 --discovery 30 > " +
+    gondola::testing::BackgroundCommand echo(g + "topic echo tlm/az/telemetry --domain 61 --seconds 64 --discovery 30 > " +
                                              (tmp / "echo.jsonl").string() + " 2> " + (tmp / "echo.err").string());
     const auto launch = gondola::testing::run_command(g + "launch " + kSource +
                                                       "/deploy/sim-distributed.xml --scenario sine-scan-short "
@@ -182,8 +182,9 @@ TEST(RecordReplay, TheArchiveHoldsWhatDdsDeliveredAndReplaysItAtItsPace) {
               echoed.size(), static_cast<unsigned long long>(overlap_first),
               static_cast<unsigned long long>(overlap_last), compared, members.size());
 
-  // The replay of seconds 10..40 of the archive onto domain 62, read there by another echo.
-  const double from_s = 10, to_s = 40;
+  // The replay of seconds 10..40 of the archive at twice its pace onto domain 62, read there by
+  // another echo.
+  const double from_s = 10, to_s = 40, speed = 2;
   std::vector<std::size_t> window;  // frames of the stream inside the replayed range
   // The archive's start is its first sample of any stream: read it from the recorder's index.
   double archive_start_s = INFINITY;
@@ -203,7 +204,7 @@ TEST(RecordReplay, TheArchiveHoldsWhatDdsDeliveredAndReplaysItAtItsPace) {
     if (t >= from_s + 1e-3 && t <= to_s - 1e-3) window.push_back(i);  // clear of the range's ends (rounding)
   }
   ASSERT_GT(window.size(), 200u);
-  gondola::testing::BackgroundCommand replay(g + "replay " + archive + " --domain 62 --from 10 --to 40 --wait 5 > " +
+  gondola::testing::BackgroundCommand replay(g + "replay " + archive + " --domain 62 --from 10 --to 40 --speed 2 --wait 3 > " +
                                              (tmp / "replay.log").string() + " 2>&1");
   const auto replayed = echo_with_arrival(g + "topic echo tlm/az/telemetry --domain 62 --discovery 30 --seconds 60 --count " +
                                           std::to_string(window.size()) + " 2>/dev/null");
@@ -226,7 +227,7 @@ TEST(RecordReplay, TheArchiveHoldsWhatDdsDeliveredAndReplaysItAtItsPace) {
     if (k == 0) continue;
     const auto previous = replayed.find(static_cast<uint64_t>(seqs[window[k - 1]]));
     if (previous == replayed.end()) continue;
-    recorded_intervals.push_back(recorded.time_s[frame] - recorded.time_s[window[k - 1]]);
+    recorded_intervals.push_back((recorded.time_s[frame] - recorded.time_s[window[k - 1]]) / speed);
     replayed_intervals.push_back(static_cast<double>(r->second.arrival_ns - previous->second.arrival_ns) * 1e-9);
   }
   ASSERT_GT(recorded_intervals.size(), 150u);
@@ -234,7 +235,7 @@ TEST(RecordReplay, TheArchiveHoldsWhatDdsDeliveredAndReplaysItAtItsPace) {
   double recorded_sum = 0, replayed_sum = 0;
   for (double x : recorded_intervals) recorded_sum += x;
   for (double x : replayed_intervals) replayed_sum += x;
-  std::printf("replay: %zu of %zu samples matched; interval median %.4f s replayed vs %.4f s recorded, "
+  std::printf("replay: %zu of %zu samples matched; interval median %.4f s replayed vs %.4f s recorded / speed, "
               "mean %.4f vs %.4f\n",
               matched, window.size(), replayed_median, recorded_median, replayed_sum / replayed_intervals.size(),
               recorded_sum / recorded_intervals.size());

@@ -161,6 +161,31 @@ TEST(DirfileRecorder, ReadsBackEveryValueInArrivalOrder) {
   EXPECT_EQ(telemetry, 50);
 }
 
+// The thread writes a period's samples at a time: each write goes on where the last ended.
+TEST(DirfileRecorder, AppendsFlushAfterFlush) {
+  TempDir tmp;
+  const std::string dir = tmp.path + "/archive";
+  const dds::TopicLayout tlm = telemetry_layout(), hb = heartbeat_layout();
+  {
+    DirfileRecorder r(dir, 0);
+    for (int i = 0; i < 30; ++i) {
+      r.record(sample(tlm, {double(i), 0, 0.5 * i, 0}, {""}, kStartNs + i));
+      if (i % 7 == 0) r.record(sample(hb, {double(i), 1, 2}, {"pcm"}, kStartNs + i));
+      if (i % 4 == 3) r.flush();
+    }
+  }
+  GetData::Dirfile d(dir.c_str(), GD_RDONLY);
+  ASSERT_EQ(d.EoF("tlm_az_telemetry__header_seq"), 30);
+  std::vector<double> seq(30), rate(30);
+  ASSERT_EQ(d.GetData("tlm_az_telemetry__header_seq", 0, 0, 0, 30, GetData::Float64, seq.data()), 30u);
+  ASSERT_EQ(d.GetData("tlm_az_telemetry__rate_error_dps", 0, 0, 0, 30, GetData::Float64, rate.data()), 30u);
+  for (int i = 0; i < 30; ++i) {
+    EXPECT_EQ(seq[i], i);
+    EXPECT_EQ(rate[i], 0.5 * i);
+  }
+  EXPECT_EQ(d.EoF("gondola_heartbeat__pcm__header_seq"), 5);
+}
+
 TEST(DirfileRecorder, WritesOneRawFieldPerMemberThatGetdataReads) {
   TempDir tmp;
   const std::string dir = tmp.path + "/archive";
