@@ -68,7 +68,9 @@ export function renderHealth(store) {
   const showAll = byId('links-all').checked;
   const problems = links.filter(troubled).length;
   byId('links-summary').textContent = `${links.length} links, ${problems} losing samples or stale${showAll || problems ? '' : ': all fine'}`;
-  setRows(byId('links').tBodies[0], links.filter((l) => showAll || troubled(l)).map((l) => {
+  const shownLinks = links.filter((l) => showAll || troubled(l));
+  byId('links').tHead.hidden = shownLinks.length === 0;
+  setRows(byId('links').tBodies[0], shownLinks.map((l) => {
     const state = rowState(l.stale, statusOld);
     return el('tr', { dataset: { link: `${l.process}/${l.topic}/${l.direction}`, state } },
       el('td', {}, l.process), el('td', {}, l.topic), el('td', {}, l.direction),
