@@ -8,7 +8,7 @@
 //
 // Checks, in order: (a) the az rate plot gets new points every second; (b) the mode panel shows
 // sine_scan; (c) a limit crossing (a sine_scan command to el 48 deg, over the test limits of
-// test/dashboard-limits.json) raises an alarm that stays after the value is back, until it is
+// test/dashboard-limits.xml) raises an alarm that stays after the value is back, until it is
 // acknowledged; (d) a stop command is answered accepted and the mode turns stop; (e) after the
 // kill command, pcm's values are stale within 2 s and pcm shows lost; (f) screenshots in DIR.
 // Exit 0 only if every check not skipped passed. Stops itself after --budget seconds.
@@ -181,7 +181,9 @@ async function sendForm(page, form, expectStatus, timeoutMs = 15000) {
   return text;
 }
 
-const alarmsText = (channel) => {
+// Runs in the page (its source is sent there): the alarms and the limit row of arg.c.
+const alarmsText = (arg) => {
+  const channel = arg.c;
   const items = [...document.querySelectorAll('#alarms li[data-alarm-id]')];
   const row = document.querySelector(`#limits tr[data-channel="${channel}"]`);
   return `alarms [${items.map((li) => `${li.dataset.alarmId} ${li.dataset.channel} ${li.dataset.level} active=${li.dataset.active}`).join('; ')}], limit row ${row ? `${row.dataset.level}: ${row.textContent}` : 'missing'}`;
@@ -190,18 +192,20 @@ const alarmsText = (channel) => {
 async function limitAlarmLatches(page) {
   const channel = options.tripChannel;
   if (!(await page.locator(`#limits tr[data-channel="${channel}"]`).count())) {
-    throw new Error(`the server has no limit on ${channel} (hello.limits); run it with test/dashboard-limits.json`);
+    throw new Error(`the server has no limit on ${channel} (hello.limits); run it with --limits ground/web/test/dashboard-limits.xml`);
   }
   const form = await commandForm(page, options.tripForm);
   const field = form.locator(`[name="${options.tripField}"]`);
   const before = await field.inputValue();
   if (before === '') throw new Error(`${options.tripForm}'s ${options.tripField} is not prefilled with the current value`);
+  // an alarm of that channel already listed (an earlier run on the same server) is not this one
+  const earlier = await page.evaluate((c) => [...document.querySelectorAll(`#alarms li[data-channel="${c}"]`)].map((li) => li.dataset.alarmId), channel);
   await field.fill(options.tripValue);
   await sendForm(page, form, 'accepted');
-  const id = await waitInPage(page, (c) => {
-    const li = document.querySelector(`#alarms li[data-channel="${c}"]`);
+  const id = await waitInPage(page, ({ c, old }) => {
+    const li = [...document.querySelectorAll(`#alarms li[data-channel="${c}"]`)].find((x) => !old.includes(x.dataset.alarmId));
     return li && ['yellow', 'red'].includes(li.dataset.level) ? li.dataset.alarmId : null;
-  }, channel, 10000, `no alarm on ${channel} after ${options.tripField} = ${options.tripValue}`, alarmsText);
+  }, { c: channel, old: earlier }, 10000, `no new alarm on ${channel} after ${options.tripField} = ${options.tripValue}`, alarmsText);
   const banner = await page.locator('#alarm-banner').textContent();
   await screenshot(page, 'dashboard-alarm.png');
   if (options.figure) {
@@ -213,14 +217,14 @@ async function limitAlarmLatches(page) {
   // back in limits: the alarm must still be there (latched), no longer active
   await field.fill(before);
   await sendForm(page, form, 'accepted');
-  await waitInPage(page, (c) => document.querySelector(`#limits tr[data-channel="${c}"]`)?.dataset.level === 'ok', channel, 10000,
+  await waitInPage(page, ({ c }) => document.querySelector(`#limits tr[data-channel="${c}"]`)?.dataset.level === 'ok', { c: channel }, 10000,
     `${channel} did not come back to ok after ${options.tripField} = ${before}`, alarmsText);
   await sleep(1200); // two status messages: an alarm that does not latch would be gone by now
   const latched = await page.evaluate((i) => document.querySelector(`#alarms li[data-alarm-id="${i}"]`)?.dataset.active ?? null, id);
   if (latched === null) throw new Error(`alarm ${id} on ${channel} went away when the value came back, before it was acknowledged`);
 
   await page.locator(`#alarms button[data-ack="${id}"]`).click();
-  await waitInPage(page, (i) => !document.querySelector(`#alarms li[data-alarm-id="${i}"]`), id, 5000,
+  await waitInPage(page, ({ i }) => !document.querySelector(`#alarms li[data-alarm-id="${i}"]`), { c: channel, i: id }, 5000,
     `alarm ${id} still listed after Acknowledge`, alarmsText);
   return `alarm ${id} raised (banner "${banner}"), still there with the value back (active=${latched}), gone after Acknowledge`;
 }
