@@ -43,15 +43,19 @@ export class TimePlot {
       cursor: { sync: { key: 'gondola-time' }, drag: { x: true, y: false, setScale: false } },
       scales: { x: { time: true } },
       axes: [{ stroke: '#a9b1d6', grid: { stroke: '#2a2e42' } }, { stroke: '#a9b1d6', grid: { stroke: '#2a2e42' }, size: 60 }],
-      series: [{}, ...present.map((s) => ({ label: s.label, stroke: s.color, width: 1.25, points: { show: false } }))],
+      series: [{ label: 'UTC', value: (u, v) => (v == null ? '--' : new Date(v * 1000).toISOString().slice(11, 23)) }, ...present.map((s) => ({ label: s.label, stroke: s.color, width: 1.25, points: { show: false } }))],
       hooks: { setSelect: [(u) => this.zoomToSelection(u)] },
     };
     this.chart = new uPlot(options, [[], ...present.map(() => [])], this.canvasHolder);
     this.chart.over.addEventListener('dblclick', () => this.view.goLive());
+    // cursor sync passes a selection on to every plot: only the one dragged in zooms
+    this.chart.over.addEventListener('mousedown', () => { this.dragging = true; });
     new ResizeObserver(() => this.chart?.setSize({ width: Math.max(this.canvasHolder.clientWidth, 300), height: 170 })).observe(this.canvasHolder);
   }
 
   zoomToSelection(u) {
+    if (!this.dragging) return;
+    this.dragging = false;
     if (u.select.width < 3) return;
     const min = u.posToVal(u.select.left, 'x');
     const max = u.posToVal(u.select.left + u.select.width, 'x');
