@@ -9,12 +9,11 @@ import { sendCommand } from './api.js';
 import { token } from './token.js';
 import { attachParameterHelp, parameterValueCheck } from './parameter_help.js';
 
-const forms = []; // {command, form, inputs: Map name -> input, touched}
+const forms = []; // {command, form, inputs: Map name -> input, labels, result, key, touched}
 
-// "mode:stop" for an entry with fixed {mode: "stop"}, else its kind (with its label if two share it)
+// The form's name for tests and the log: its kind, with its label if two forms share a kind.
 function commandKey(command, taken) {
-  const key = command.fixed?.mode ? `${command.kind}:${command.fixed.mode}` : command.kind;
-  return taken.has(key) ? `${key}:${command.label}` : key;
+  return taken.has(command.kind) ? `${command.kind}:${command.label}` : command.kind;
 }
 
 export function buildCommandForms(store, onAnswer) {
@@ -113,7 +112,6 @@ function show(entry, status, text) {
 async function submit(entry, onAnswer) {
   const body = { kind: entry.command.kind };
   if (entry.command.to) body.to = entry.command.to;
-  Object.assign(body, entry.command.fixed || {});
   const values = parameterValueCheck(entry);
   if (values.error) { show(entry, 'invalid', `not sent: ${values.error}`); return; }
   for (const field of fieldsToSend(entry)) {
