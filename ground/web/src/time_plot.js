@@ -5,6 +5,7 @@ import uPlot from 'uplot';
 import { el } from './dom.js';
 import { decimateMinMax } from './decimate.js';
 import { topicFreshness } from './freshness.js';
+import { age } from './format.js';
 
 const utc = (ts) => uPlot.tzDate(new Date(ts * 1e3), 'Etc/UTC');
 
@@ -65,7 +66,9 @@ export class TimePlot {
 
   draw() {
     const history = this.store.history.get(this.definition.topic);
-    this.root.dataset.state = topicFreshness(this.store, this.definition.topic).state;
+    const fresh = topicFreshness(this.store, this.definition.topic);
+    this.root.dataset.state = fresh.state;
+    this.caption.dataset.note = fresh.state === 'stale' ? `STALE ${age(fresh.age_s)}` : '';
     if (!history) return;
     this.root.dataset.received = String(history.received);
     if (!this.chart || history.t.length === 0) return;
