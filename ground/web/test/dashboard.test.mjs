@@ -244,17 +244,23 @@ async function pcmGoesStaleAndLost(page) {
   if (!options.killPcmCmd) throw new Error('no --kill-pcm-cmd (or GONDOLA_KILL_PCM_CMD) given: cannot kill pcm');
   const before = await page.evaluate(() => document.querySelector('[data-process="pcm"]')?.dataset.state ?? 'missing');
   if (before !== 'live') throw new Error(`pcm shows ${before} before the kill, expected live`);
-  await page.evaluate((topics) => {
-    const selector = topics.map((t) => `[data-topic="${t}"]:not([hidden])`).join(',');
-    const watch = { staleMs: null, lostMs: null, restarts0: null, values: document.querySelectorAll(selector).length };
+  // stale only counts if it follows the kill: every value of pcm's topics live first
+  const selector = options.pcmTopics.map((t) => `[data-topic="${t}"]:not([hidden])`).join(',');
+  await waitInPage(page, (sel) => {
+    const values = [...document.querySelectorAll(sel)];
+    return values.length > 0 && values.every((e) => e.dataset.state === 'live');
+  }, selector, 5000, "pcm's values were not all live before the kill",
+  (sel) => [...document.querySelectorAll(sel)].filter((e) => e.dataset.state !== 'live').map((e) => `${e.dataset.topic}:${e.dataset.member} ${e.dataset.state}`).join(', '));
+  await page.evaluate((sel) => {
+    const watch = { staleMs: null, lostMs: null, values: document.querySelectorAll(sel).length };
     window.__pcmWatch = watch;
     watch.timer = setInterval(() => {
-      const values = [...document.querySelectorAll(selector)];
+      const values = [...document.querySelectorAll(sel)];
       if (watch.staleMs === null && values.length && values.every((e) => e.dataset.state === 'stale')) watch.staleMs = performance.now();
       // the server's lost, or the page's row of an instance replaced by a restart
       if (watch.lostMs === null && document.querySelector('[data-process="pcm"][data-state="lost"]')) watch.lostMs = performance.now();
     }, 20);
-  }, options.pcmTopics);
+  }, selector);
   // The command names its process itself (the side that started the deployment knows the pid):
   // a pid read off the page would be whatever wrote a heartbeat named pcm on the domain.
   const command = options.killPcmCmd;
