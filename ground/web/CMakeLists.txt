@@ -25,7 +25,7 @@ add_custom_command(
   VERBATIM)
 add_custom_target(gondola_web ALL DEPENDS ${GONDOLA_WEB_OUTPUTS})
 
-# The page's own logic that needs no browser (the plots' decimation); the browser test itself runs
-# from tests/integration/ground_station_test.cpp against a live deployment.
-add_test(NAME ground_web_unit COMMAND "${GONDOLA_NODE}" --test test/decimate.test.mjs
+# The page's own logic that needs no browser (the plots' decimation, what counts as stale); the
+# browser test itself runs from tests/integration/ground_station_test.cpp against a deployment.
+add_test(NAME ground_web_unit COMMAND "${GONDOLA_NODE}" --test test/decimate.test.mjs test/freshness.test.mjs
   WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
