@@ -48,8 +48,14 @@ json event_json(const EventEntry& e) {
           {"severity", e.severity}, {"key", e.key}, {"text", e.text}, {"count", e.count}};
 }
 
+// The names of the telemetry's coded members (the codes are the IDL comments' of idl/).
 json enums_json() {
-  return {{"gondola::msg::ModeStatus.mode", {"stop", "goto", "sine_scan", "science_scan"}}};
+  return {{"gondola::msg::ModeStatus.mode", {"stop", "goto", "sine_scan", "science_scan"}},
+          {"gondola::msg::ModeStatus.region",
+           {"none", "beyond_left", "left_turn_around", "moving_right", "moving_left", "right_turn_around", "beyond_right"}},
+          {"gondola::msg::PivotTelemetry.mode", {"velocity", "torque"}},
+          {"gondola::msg::ElevationStatus.state",
+           {"off", "powering", "releasing_brake", "servoing", "holding", "aborted", "braking", "encoder_fault", "held"}}};
 }
 
 void reply(mg_connection* conn, int code, const json& body) {
