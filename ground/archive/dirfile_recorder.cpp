@@ -111,6 +111,7 @@ void DirfileRecorder::close() {
     std::lock_guard p(pending_mutex_);
     closed_ = true;
   }
+  dirfile_->Flush();  // the end of a recording is on disk, not only in the page cache
   dirfile_->Close();
   dirfile_.reset();
   write_metadata();  // Close() may rewrite the format file without our comments
@@ -176,7 +177,6 @@ void DirfileRecorder::write_pending() {
   }
   write_columns();
   update_reference();
-  if (dirfile_->Flush() != 0) throw std::runtime_error(std::string("getdata flush: ") + dirfile_->ErrorString());
   if (metadata_changed_) {
     write_metadata();
     metadata_changed_ = false;
@@ -199,13 +199,14 @@ DirfileRecorder::Stream& DirfileRecorder::stream_for(const Pending& p) {
   view.layout = p.layout;
   view.numbers = p.numbers;
   view.texts = p.texts;
-  std::string instance;
+  std::string instance, raw_key;
   try {
     instance = instance_of(view);
+    for (const auto& part : instance_key(view)) raw_key += part + '\n';
   } catch (const std::invalid_argument&) {
     instance = "";  // a topic of that name with another type: one stream, as any topic
   }
-  const auto key = std::make_pair(p.layout->topic, instance);
+  const auto key = std::make_pair(p.layout->topic, raw_key);
   if (auto it = stream_by_key_.find(key); it != stream_by_key_.end()) return *it->second;
 
   if (std::none_of(index_.topics.begin(), index_.topics.end(),
@@ -214,7 +215,7 @@ DirfileRecorder::Stream& DirfileRecorder::stream_for(const Pending& p) {
 
   // Names are unique over the archive: a second stream or member that sanitizes to a name taken
   // gets _2, _3, ... (in the order they appeared; fields.tsv says which is which).
-  std::set<std::string> taken;
+  std::set<std::string> taken = {"format", "INDEX"};  // a stream's directory beside DIR/format; getdata's own field
   for (const auto& s : index_.streams) {
     taken.insert(s.name);
     taken.insert(s.time_field);
@@ -247,8 +248,17 @@ DirfileRecorder::Stream& DirfileRecorder::stream_for(const Pending& p) {
 }
 
 void DirfileRecorder::add_stream_fields(const StreamEntry& e) {
+  // Each stream is a fragment in a directory of its own: a dirfile by itself, whose length is its
+  // own (kst2 reads every field of a dirfile up to its reference field's length, and pads a
+  // shorter one with its first samples), and included by DIR/format, so DIR holds every field.
+  std::error_code ec;
+  fs::create_directory(fs::path(dir_) / e.name, ec);
+  if (ec) throw std::runtime_error("cannot create " + dir_ + "/" + e.name + ": " + ec.message());
+  const int fragment = dirfile_->Include((e.name + "/format").c_str(), 0, GD_CREAT | GD_EXCL);
+  if (fragment < 0 || dirfile_->Error())
+    throw std::runtime_error("getdata cannot include " + e.name + "/format: " + dirfile_->ErrorString());
   const auto add = [&](const std::string& name) {
-    GetData::RawEntry raw(name.c_str(), GetData::Float64, 1);
+    GetData::RawEntry raw(name.c_str(), GetData::Float64, 1, fragment);
     if (dirfile_->Add(raw) != 0)
       throw std::runtime_error("getdata cannot add field " + name + ": " + dirfile_->ErrorString());
   };
@@ -295,6 +305,12 @@ void DirfileRecorder::write_columns() {
     }
     s->times.clear();
     s->frames_written += n;
+    // Closed at once, so the open files are one stream's at most, however many streams (links
+    // and tasks multiply them) and whatever the process's file limit. Closed, not flushed:
+    // Flush() would fsync every field every period (hundreds a second); the data are in the
+    // page cache, which other processes (kst2) read, and the kernel writes them back.
+    if (dirfile_->RawClose() != 0)
+      throw std::runtime_error("getdata cannot close stream " + s->entry.name + ": " + dirfile_->ErrorString());
   }
   std::lock_guard c(counts_mutex_);
   counts_.bytes += bytes;

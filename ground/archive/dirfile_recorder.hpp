@@ -1,6 +1,6 @@
 #pragma once
 // The ground's archive (README.md): every FlatSample the feed hands it, as a getdata dirfile that
-// kst2 plots while it grows. record() only copies the sample into memory; a thread of the
+// kst2 plots while it grows (DIR holds every field; DIR/<stream> is the dirfile of one stream). record() only copies the sample into memory; a thread of the
 // recorder's own writes to disk every flush period, so a slow disk never holds up the feed.
 #include <condition_variable>
 #include <cstdint>
@@ -48,7 +48,8 @@ class DirfileRecorder {
   void record(const dds::FlatSample& sample);
   // A command the ground sent and its answer, appended to commands.log at once.
   void command_log(const CommandRecord& command);
-  // Writes everything recorded so far and flushes the dirfile (what the thread does each period).
+  // Writes everything recorded so far into the dirfile's files (what the thread does each period):
+  // visible to other readers at once, on disk when the kernel writes it back (close() syncs).
   void flush();
   // flush(), then stops the thread and closes the dirfile; record() after close() throws.
   void close();
@@ -96,7 +97,7 @@ class DirfileRecorder {
   std::mutex write_mutex_;  // one write cycle at a time (the thread, flush(), close())
   ArchiveIndex index_;
   std::vector<std::unique_ptr<Stream>> streams_;
-  std::map<std::pair<std::string, std::string>, Stream*> stream_by_key_;  // (topic, instance)
+  std::map<std::pair<std::string, std::string>, Stream*> stream_by_key_;  // (topic, instance_key as sent)
   bool metadata_changed_ = false;
   std::string reference_;
   std::ofstream texts_, events_;
