@@ -3,7 +3,9 @@
 // ground/web/test/dashboard.test.mjs (playwright-core): plots fed, mode shown, a limit's alarm
 // latched until acknowledged, `stop` from the page answered, pcm killed and shown stale and lost.
 // Then the HTTP commanding's refusals: no token, a malformed body, an out-of-range parameter.
-// Private DDS domain 57, port 18157; the screenshots go to build/ground-dashboard/.
+// Last, the archive the ground recorded meanwhile replayed onto another domain, with a second
+// ground there: the dashboard plots the replay. DDS domains 57 and 59, ports 18157 and 18159;
+// the screenshots go to build/ground-dashboard/.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -104,7 +106,7 @@ class GroundStation : public ::testing::Test {
     ground_ = new Child({kGondola, "ground", "--domain", kDomain, "--listen", "127.0.0.1:18157", "--limits",
                          kSource + "/ground/web/test/dashboard-limits.xml", "--deployment",
                          kSource + "/deploy/sim-distributed.xml", "--token-file", token_file(), "--command-log",
-                         artifacts() + "/commands.jsonl"},
+                         artifacts() + "/commands.jsonl", "--record", archive()},
                         artifacts() + "/ground.log");
   }
   static void TearDownTestSuite() {
@@ -113,6 +115,7 @@ class GroundStation : public ::testing::Test {
   }
   static std::string artifacts() { return kBuild + "/ground-dashboard"; }
   static std::string token_file() { return artifacts() + "/token"; }
+  static std::string archive() { return artifacts() + "/archive"; }
   static std::string token() {
     std::string t = read_file(token_file());
     while (!t.empty() && (t.back() == '\n' || t.back() == ' ')) t.pop_back();
@@ -195,6 +198,18 @@ void the_dashboard_in_a_browser(const std::string& t) {
   EXPECT_EQ(r.status, 0) << r.out << "\nground.log:\n" << read_file(GroundStation::artifacts() + "/ground.log");
 }
 
+// The recorded session back on DDS (domain 59), read by another ground: its page plots it.
+void the_replayed_archive_on_the_dashboard() {
+  Child ground({kGondola, "ground", "--domain", "59", "--listen", "127.0.0.1:18159", "--read-only"},
+               GroundStation::artifacts() + "/ground-replay.log");
+  Child replay({kGondola, "replay", GroundStation::archive(), "--domain", "59", "--from", "2"},
+               GroundStation::artifacts() + "/replay.log");
+  const auto r = gondola::testing::run_command("cd " + kSource + "/ground/web && node test/dashboard.test.mjs --url "
+                                               "'http://127.0.0.1:18159/' --artifacts " + GroundStation::artifacts() +
+                                               "/replay --skip b,c,d,e --budget 60");
+  EXPECT_EQ(r.status, 0) << r.out << "\nreplay.log:\n" << read_file(GroundStation::artifacts() + "/replay.log");
+}
+
 TEST_F(GroundStation, AnOperatorsSession) {
   const std::string t = token();
   ASSERT_FALSE(t.empty()) << "no token in " << token_file();
@@ -213,6 +228,12 @@ TEST_F(GroundStation, AnOperatorsSession) {
   {
     SCOPED_TRACE("the browser");
     the_dashboard_in_a_browser(t);
+  }
+  delete ground_;  // its archive closed, complete
+  ground_ = nullptr;
+  {
+    SCOPED_TRACE("the replay");
+    the_replayed_archive_on_the_dashboard();
   }
 }
 
