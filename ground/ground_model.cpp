@@ -77,6 +77,7 @@ void GroundModel::add_health(const std::string& topic, const dds::FlatSample& s)
       if (!p.lost) raise("process:" + name, Level::red, seconds(s.arrival_ns - p.last_ns), seconds(s.arrival_utc_ns));
     }
     p.pid = pid;
+    p.participant = s.writer_process;
     p.last_ns = s.arrival_ns;
     p.uptime_s = number_of(s, "uptime_s");
     p.realtime = number_of(s, "realtime") != 0;
@@ -165,7 +166,10 @@ bool GroundModel::stale(const TopicState& t, int64_t now_ns) const {
 
 void GroundModel::refresh(int64_t now_ns, double now_utc_s, const std::vector<std::string>& discovered) {
   for (auto& [name, p] : processes_) {
-    const bool gone = std::find(discovered.begin(), discovered.end(), name) == discovered.end();
+    // Discovery speaks for the participant that sends the heartbeats: the process itself, or a
+    // replay of its archive (whose heartbeats name processes that are not on the domain).
+    const std::string& sender = p.participant.empty() ? name : p.participant;
+    const bool gone = std::find(discovered.begin(), discovered.end(), sender) == discovered.end();
     const bool lost = gone || seconds(now_ns - p.last_ns) > kHeartbeatLostS;
     if (lost && !p.lost) raise("process:" + name, Level::red, seconds(now_ns - p.last_ns), now_utc_s);
     if (!lost && p.lost) clear("process:" + name);

@@ -37,6 +37,7 @@ struct TopicState {
 
 struct ProcessState {
   long pid = 0;
+  std::string participant;  // the DDS participant its heartbeats come from (itself, or a replay)
   int restarts = 0;  // a new pid under the same name
   int64_t last_ns = 0;
   double uptime_s = 0;

@@ -99,6 +99,18 @@ TEST(GroundModel, AProcessDiscoveryDroppedIsLostAtOnce) {
   EXPECT_TRUE(m.processes().at("acs").lost);
 }
 
+TEST(GroundModel, AReplayedProcessIsLiveWhileTheReplayIs) {
+  Feed f;
+  GroundModel m;
+  dds::FlatSample beat = f.beat(0, "pcm", 100);
+  beat.writer_process = "gondola replay";
+  m.add(beat);
+  m.refresh(10 * kMs, 0, {"gondola replay"});
+  EXPECT_FALSE(m.processes().at("pcm").lost);
+  m.refresh(20 * kMs, 0, {});
+  EXPECT_TRUE(m.processes().at("pcm").lost);
+}
+
 TEST(GroundModel, ANewPidUnderTheSameNameIsARestart) {
   Feed f;
   GroundModel m;
