@@ -237,19 +237,26 @@ struct Station::Impl {
     return 1;
   }
 
-  static int on_command(mg_connection* conn, void* data) {
-    Impl& s = self(data);
+  // The JSON body of an operator's POST, or false once it has been answered (400 or 403).
+  bool operator_request(mg_connection* conn, json& request) {
     std::string body, error;
     if (!read_body(conn, body, error)) {
       reply(conn, 400, {{"error", error}});
-      return 1;
+      return false;
     }
-    if (!s.authorised(conn)) return 1;
-    json command = json::parse(body, nullptr, false);
-    if (command.is_discarded()) {
+    if (!authorised(conn)) return false;
+    request = json::parse(body, nullptr, false);
+    if (request.is_discarded()) {
       reply(conn, 400, {{"error", "the body is not JSON"}});
-      return 1;
+      return false;
     }
+    return true;
+  }
+
+  static int on_command(mg_connection* conn, void* data) {
+    Impl& s = self(data);
+    json command;
+    if (!s.operator_request(conn, command)) return 1;
     try {
       reply(conn, 200, s.desk.execute(command, mg_get_request_info(conn)->remote_addr));
     } catch (const BadCommand& e) {
@@ -260,13 +267,8 @@ struct Station::Impl {
 
   static int on_ack(mg_connection* conn, void* data) {
     Impl& s = self(data);
-    std::string body, error;
-    if (!read_body(conn, body, error)) {
-      reply(conn, 400, {{"error", error}});
-      return 1;
-    }
-    if (!s.authorised(conn)) return 1;
-    const json request = json::parse(body, nullptr, false);
+    json request;
+    if (!s.operator_request(conn, request)) return 1;
     std::lock_guard<std::mutex> lock(s.mutex);
     if (request.is_object() && request.value("all", false)) {
       s.model.acknowledge_all();
