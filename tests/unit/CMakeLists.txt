@@ -94,6 +94,7 @@ gondola_unit_test(ground_limits_test SOURCES ground_limits_test.cpp LIBS gondola
 target_compile_definitions(ground_limits_test PRIVATE GONDOLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The ground's archive: getdata dirfiles (and checkdirfile, from libgetdata-tools, on them).
 gondola_unit_test(ground_archive_test SOURCES ground_archive_test.cpp LIBS gondola_ground_archive)
-# Flat samples back onto DDS (gondola replay's writer), read by the topic tools' subscription; DDS domain 63.
+# Flat samples back onto DDS (gondola replay's writer), read by the topic tools' subscription and
+# the telemetry feed; every test on DDS domain 63, so one at a time (two would read each other's).
 gondola_unit_test(telemetry_publisher_test SOURCES telemetry_publisher_test.cpp LIBS gondola_runtime_dds
-                  nlohmann_json::nlohmann_json)
+                  nlohmann_json::nlohmann_json RESOURCE_LOCK dds_domain_63)
