@@ -50,6 +50,14 @@ TEST(CliErrors, ANumberTooLargeForItsTypeIsRefusedNotWrappedRound) {
                      "--priority 4294967376: expected a whole number in 1..99");
 }
 
+TEST(CliErrors, RecordAndReplaySayWhatIsWrongWithTheArchive) {
+  expect_usage_error("record --domain 60", "expected one archive directory (new or empty)");
+  expect_usage_error("record --domain 60 deploy", "archive directory deploy is not empty; an archive is never overwritten");
+  expect_usage_error("replay /nonexistent-archive --domain 60", "archive /nonexistent-archive does not exist");
+  expect_usage_error("replay deploy --domain 60", "archive deploy is not a dirfile: it has no format file");
+  expect_usage_error("replay deploy --domain 60 --speed 0", "--speed 0: expected a number in 0.01..1000");
+}
+
 TEST(CliErrors, OutOfRangeIntegersNameTheRange) {
   expect_usage_error("bench timing --seconds 0.1 --cpu 4096", "--cpu 4096: expected a whole number in -1..");
   expect_usage_error("topic echo plant.pointing --count -1 --domain 9", "--count -1: expected a whole number in 0..");

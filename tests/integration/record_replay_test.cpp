@@ -182,6 +182,14 @@ TEST(RecordReplay, TheArchiveHoldsWhatDdsDeliveredAndReplaysItAtItsPace) {
               echoed.size(), static_cast<unsigned long long>(overlap_first),
               static_cast<unsigned long long>(overlap_last), compared, members.size());
 
+  // A range the archive does not have is refused before anything is published.
+  const auto beyond = gondola::testing::run_command(g + "replay " + archive + " --domain 62 --from 1000");
+  EXPECT_EQ(beyond.status, 2) << beyond.out;
+  EXPECT_THAT(beyond.out, HasSubstr("--from 1000 is beyond the archive's end: it lasts "));
+  const auto backwards = gondola::testing::run_command(g + "replay " + archive + " --domain 62 --from 20 --to 10");
+  EXPECT_EQ(backwards.status, 2) << backwards.out;
+  EXPECT_THAT(backwards.out, HasSubstr("--to 10 must be after --from 20.0"));
+
   // The replay of seconds 10..40 of the archive at twice its pace onto domain 62, read there by
   // another echo.
   const double from_s = 10, to_s = 40, speed = 2;
