@@ -131,6 +131,11 @@ TEST(RecordReplay, TheArchiveHoldsWhatDdsDeliveredAndReplaysItAtItsPace) {
   fs::create_directories(tmp);
   const std::string archive = (tmp / "archive").string();
   const std::string g = kGondola + " ";
+  // Another run of this test (another worktree's) on the same domains would mix with this one.
+  for (const char* domain : {"61", "62"}) {
+    const auto busy = gondola::testing::run_command(g + "topic list --seconds 1 --domain " + domain);
+    ASSERT_THAT(busy.out, HasSubstr("no topics on domain")) << "DDS domain " << domain << " is in use:\n" << busy.out;
+  }
   {
     // The tools first (they wait for discovery), then the deployment: 60 s of the sine scan.
     gondola::testing::BackgroundCommand record(g + "record --domain 61 " + archive + " --seconds 64 > " +
