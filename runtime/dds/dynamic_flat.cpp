@@ -14,13 +14,13 @@ using ftypes::DynamicType_ptr;
 using ftypes::MemberId;
 using ftypes::TypeKind;
 
-namespace {
-
 DynamicType_ptr resolved(DynamicType_ptr type) {
   while (type && type->get_kind() == ftypes::TK_ALIAS && type->get_descriptor()->get_base_type())
     type = type->get_descriptor()->get_base_type();
   return type;
 }
+
+namespace {
 
 bool is_char_array(const DynamicType_ptr& type) {
   if (type->get_kind() != ftypes::TK_ARRAY) return false;

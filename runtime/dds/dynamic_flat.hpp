@@ -11,6 +11,9 @@ namespace gondola::dds {
 
 namespace ftypes = eprosima::fastrtps::types;
 
+// `type` with its aliases (typedefs) looked through.
+ftypes::DynamicType_ptr resolved(ftypes::DynamicType_ptr type);
+
 // The dotted paths of `type`'s members in IDL order: numbers (integers, booleans, octets, enums,
 // floating point) and texts (char arrays, strings). Arrays are unrolled ("q[0]", "q[1]"), a char
 // array is one text. Sequences have no fixed length, so they are left out (no telemetry topic

@@ -15,6 +15,7 @@
 #include <fastrtps/types/TypeDescriptor.h>
 
 #include "runtime/dds/discovery.hpp"
+#include "runtime/dds/dynamic_flat.hpp"
 #include "runtime/dds/dynamic_json.hpp"
 #include "runtime/dds/glue.hpp"
 #include "runtime/dds/participant.hpp"
@@ -28,12 +29,6 @@ using ftypes::MemberId;
 using ftypes::TypeKind;
 
 namespace {
-
-DynamicType_ptr resolved(DynamicType_ptr type) {
-  while (type && type->get_kind() == ftypes::TK_ALIAS && type->get_descriptor()->get_base_type())
-    type = type->get_descriptor()->get_base_type();
-  return type;
-}
 
 // How to reach one member from the sample: the ids to loan through, then the id to set.
 struct MemberPath {
