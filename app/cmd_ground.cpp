@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 #include <random>
+#include <set>
 #include <thread>
 
 #include "app/cli.hpp"
@@ -13,6 +14,7 @@
 #include "app/tool_domain.hpp"
 #include "ground/archive/dirfile_recorder.hpp"
 #include "ground/station.hpp"
+#include "runtime/cpu_placement.hpp"
 #include "runtime/clock.hpp"
 #include "runtime/process/runner.hpp"
 
@@ -87,6 +89,23 @@ int cmd_ground(const std::vector<std::string>& argv) {
       c.answer = a.value("status", "") + (a.value("reason", "").empty() ? "" : ": " + a.value("reason", ""));
       r->command_log(c);
     };
+  }
+
+  // On a host it shares with the flight processes, the ground keeps off the CPUs their real-time
+  // tasks own (runtime/cpu_placement.hpp: a normal thread in a system call delays their wake-up),
+  // before it creates a thread. On a ground host of its own this changes nothing that matters.
+  if (o.deployment) {
+    const std::set<int> reserved = reserved_cpus(*o.deployment, "");
+    if (!reserved.empty()) {
+      const CpuPlacement placed = keep_off(reserved);
+      std::string cpus;
+      for (int c : placed.allowed) cpus += (cpus.empty() ? "" : ",") + std::to_string(c);
+      if (placed.note.empty()) {
+        std::printf("ground: on CPUs %s, off the deployment's real-time CPUs\n", cpus.c_str());
+      } else {
+        std::printf("ground: CPUs not changed: %s\n", placed.note.c_str());
+      }
+    }
   }
 
   process::install_stop_handlers();

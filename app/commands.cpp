@@ -239,7 +239,7 @@ const std::vector<Command>& commands() {
        "  --limits FILE      yellow/red limits per channel (deploy/limits.xml); crossings raise alarms\n"
        "                     that latch until acknowledged\n"
        "  --deployment FILE  the deployment running: its components' own checks vet parameter sets and\n"
-       "                     fill the forms' ranges\n"
+       "                     fill the forms' ranges; the ground keeps off its real-time tasks' CPUs\n"
        "  --record DIR       the archive as `gondola record` writes it (getdata dirfile, kst2 plots it live),\n"
        "                     with the command log (DIR/commands.log)\n"
        "  --command-log FILE every command (who, what, when, answer), one JSON object a line\n"

@@ -5,6 +5,8 @@
 # machine; per run the acs process's slips (its 13 kHz task's missed releases) and the az rate
 # error. Measured, never asserted: timing on a shared VM is noisy (README, "The ground station").
 #   scripts/ground-interference.sh [BUILD_DIR] [SECONDS] [ROUNDS]
+# GROUND_CPUS=LIST (e.g. 0): the ground is given --deployment (so it keeps off the real-time
+# task's CPU by itself) and the browser is started on LIST only (taskset). NO_PAGE=1: the ground records, no page is open.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -13,6 +15,8 @@ rounds=${3:-2}
 domain=58
 port=18158
 out=$(mktemp -d /tmp/gondola-interference-XXXX)
+pin=()
+[[ -n "${GROUND_CPUS:-}" ]] && pin=(taskset -c "$GROUND_CPUS")
 
 run_scan() {  # $1: label
   local dir="$out/$1"
@@ -30,15 +34,15 @@ PY
 for round in $(seq 1 "$rounds"); do
   run_scan "without-$round"
   "$build/gondola" ground --domain $domain --listen 127.0.0.1:$port --record "$out/archive-$round" \
-    --read-only --seconds $((seconds + 10)) > "$out/ground-$round.log" 2>&1 &
+    --read-only ${GROUND_CPUS:+--deployment deploy/sim-distributed.xml} --seconds $((seconds + 10)) > "$out/ground-$round.log" 2>&1 &
   ground=$!
-  (sleep 3 && cd ground/web && node test/hold_page.mjs --url "http://127.0.0.1:$port/" --seconds $((seconds - 5)) \
+  [[ -n "${NO_PAGE:-}" ]] || (sleep 3 && cd ground/web && "${pin[@]}" node test/hold_page.mjs --url "http://127.0.0.1:$port/" --seconds $((seconds - 5)) \
     > "$out/page-$round.log" 2>&1) &
   page=$!
   run_scan "with-$round"
-  wait $page || true
+  wait $page 2>/dev/null || true
   kill -INT $ground 2>/dev/null || true
   wait $ground || true
-  tail -1 "$out/page-$round.log"
+  [[ -n "${NO_PAGE:-}" ]] || tail -1 "$out/page-$round.log"
 done
 echo "logs and reports: $out"

@@ -130,8 +130,9 @@ std::size_t TelemetryFeed::poll(const std::function<void(const FlatSample&)>& on
     impl_->subscribe_new();
     const std::size_t n = impl_->take(on_sample);
     if (n > 0 || monotonic_ns() >= deadline) return n;
-    // A WaitSet would need rebuilding as readers come; a 2 ms nap costs nothing at 120 Hz.
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    // A WaitSet would need rebuilding as readers come. A nap of 5 ms: the fastest telemetry is
+    // 120 Hz, and each wake-up is one more on a host the flight processes may share.
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }
 
