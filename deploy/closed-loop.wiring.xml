@@ -54,4 +54,8 @@
   <telemetry port="modes.status" rate_hz="5"/>
   <telemetry port="pointing.solution" rate_hz="10"/>
   <telemetry port="plant.truth" rate_hz="10"/>
+  <!-- the sky for the ground station's page: the track point, the HWP's schedule, the sun -->
+  <telemetry port="modes.track" rate_hz="1"/>
+  <telemetry port="hwp.status" rate_hz="1"/>
+  <telemetry port="sky.sky" rate_hz="1"/>
 </wiring>

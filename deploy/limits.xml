@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Limits the ground station shows and alarms on (gondola ground --limits deploy/limits.xml):
+<!-- Limits the ground station shows and alarms on (the limits file that gondola ground is given):
      yellow and red bands per channel "topic:member"; a level is left only once the value is
      `hysteresis` back inside its bound. Values from the control system's own bars
      (docs/control-system.md): the az rate error that the scan must hold, the reaction wheel's

@@ -14,7 +14,7 @@ endfunction()
 # Closed-loop runs on simulated time, asserting docs/control-system.md §6 (each test runs minutes of
 # simulated time).
 gondola_integration_test(closed_loop_test TIMEOUT 600 LIBS gondola_components)
-gondola_integration_test(pointing_closed_loop_test TIMEOUT 600 LIBS gondola_components)
+gondola_integration_test(pointing_closed_loop_test TIMEOUT 600 LIBS gondola_components PROPERTIES COST 800)
 
 # The ground tools (gondola topic|cmd|param) against `gondola run` of tests/data/ground-pcm.xml (DDS domain 186).
 gondola_integration_test(ground_tools_test TIMEOUT 120 LIBS gondola_runtime_dds nlohmann_json::nlohmann_json
@@ -58,12 +58,13 @@ gondola_integration_test(lockstep_test TIMEOUT 300 LIBS nlohmann_json::nlohmann_
 
 # gondola record and gondola replay around `gondola launch` of deploy/sim-distributed.xml (60 s of
 # sine-scan-short on DDS domain 61, the replay at twice the pace onto 62): the archive read back with getdata against
-# `gondola topic echo`, and the replay's values and spacing. RUN_SERIAL: the replay's spacing is
-# measured, and the deployment's real-time processes should have the machine.
+# `gondola topic echo`, and the replay's values and spacing (medians and means of ~300 intervals,
+# which hold beside other tests). COST: the longest tests start first, beside the short ones,
+# rather than alone at the end (make test's 20 minutes).
 gondola_integration_test(record_replay_test TIMEOUT 300 LIBS gondola_ground_archive nlohmann_json::nlohmann_json
-                         PROPERTIES RUN_SERIAL TRUE)
+                         PROPERTIES COST 1000)
 
 # The ground station: gondola launch of deploy/sim-distributed.xml, gondola ground beside it, its
 # HTTP commanding and the dashboard in headless Chromium (DDS domain 57, port 18157).
-gondola_integration_test(ground_station_test TIMEOUT 400 LIBS nlohmann_json::nlohmann_json)
+gondola_integration_test(ground_station_test TIMEOUT 400 LIBS nlohmann_json::nlohmann_json PROPERTIES COST 900)
 target_compile_definitions(ground_station_test PRIVATE GONDOLA_BUILD_DIR="${CMAKE_BINARY_DIR}")

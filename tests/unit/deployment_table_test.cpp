@@ -84,7 +84,8 @@ TEST(GondolaCheck, AcceptsEveryShippedDeployment) {
   int deployments = 0;
   for (const auto& entry : fs::directory_iterator(kSource / "deploy")) {
     const std::string name = entry.path().filename().string();
-    if (entry.path().extension() != ".xml" || name == "qos.xml" || name.ends_with(".wiring.xml")) continue;
+    if (entry.path().extension() != ".xml" || name == "qos.xml" || name == "limits.xml" || name.ends_with(".wiring.xml"))
+      continue;  // not deployments: the QoS profiles, the ground station's limits, shared wiring
     ++deployments;
     const Outcome o = gondola("check '" + entry.path().string() + "'");
     EXPECT_EQ(o.status, 0) << entry.path() << "\n" << o.out;

@@ -3,7 +3,7 @@
      command: the modes' elevation request, which follows a sine_scan command's el_deg at once
      (the drive itself then moves at 0.2 deg/s, too slowly for a test). The scenario scans at
      40 deg; the test commands 48 (inside the science range 20..50, so the modes accept it) and
-     then 40 again. gondola ground --limits ground/web/test/dashboard-limits.xml -->
+     then 40 again. It is the limits file of the ground in tests/integration/ground_station_test.cpp. -->
 <limits>
   <limit channel="tlm/az/telemetry:rate_error_dps" yellow_low="-0.1" yellow_high="0.1" red_low="-0.5" red_high="0.5"
          hysteresis="0.02" unit="deg/s"/>
