@@ -17,9 +17,10 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j$(JOBS)
 
-# The demo needs the gondola binary alone (the launcher starts it once per process), not the tests.
+# The demo needs the gondola binary (the launcher starts it once per process) and the ground
+# station's page (`gondola ground` beside it), not the tests.
 demo: configure
-	@cmake --build $(BUILD_DIR) -j$(JOBS) --target gondola
+	@cmake --build $(BUILD_DIR) -j$(JOBS) --target gondola gondola_web
 	@$(BUILD_DIR)/gondola launch deploy/sim-distributed.xml --scenario sine-scan-short --duration 60 --domain 42 --probe 10 --out $(DEMO_OUT)
 
 # After the tests, the short soak's per-fault table (tests/soak; docs/soak.md), which a passing
