@@ -5,9 +5,9 @@
 #include <gondola/msg/pivot.h>
 
 #include <cmath>
-#include <ctime>
 
 #include "ground/mode_commands.hpp"
+#include "runtime/clock.hpp"
 #include "runtime/registry.hpp"
 
 namespace gondola::ground {
@@ -17,11 +17,7 @@ using nlohmann::json;
 namespace {
 constexpr double kAckTimeoutS = 5.0;
 
-double utc_now_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
+double utc_now_s() { return static_cast<double>(wall_ns()) * 1e-9; }
 
 std::string text_member(const json& body, const char* name) {
   const auto it = body.find(name);
@@ -73,6 +69,9 @@ std::string component_of_type(const std::optional<DeploymentSpec>& d, const std:
   return fallback;
 }
 
+// A copy of a component checks one value alone; its whole-set checks are the board's.
+bool no_cross_check(Reason&) { return true; }
+
 json parameter_form(const ParameterInfo& p, const Parameters& values) {
   static const char* kTypes[] = {"bool", "integer", "choice", "number"};
   json f = {{"name", p.name}, {"type", kTypes[static_cast<int>(p.type)]}, {"unit", p.unit},
@@ -88,7 +87,7 @@ json parameter_form(const ParameterInfo& p, const Parameters& values) {
 
 CommandDesk::CommandDesk(const dds::Domain& domain, const std::optional<DeploymentSpec>& deployment,
                          const std::string& log_path, LogSink also_log)
-    : domain_(domain), commander_(std::make_unique<dds::Commander>(domain)), also_log_(std::move(also_log)) {
+    : commander_(std::make_unique<dds::Commander>(domain)), also_log_(std::move(also_log)) {
   if (deployment)
     for (const auto& p : deployment->processes)
       for (const auto& t : p.tasks)
@@ -97,7 +96,7 @@ CommandDesk::CommandDesk(const dds::Domain& domain, const std::optional<Deployme
           Reason reason;
           for (const auto& param : c.params)
             component->parameters().set_text(param.name, param.text, SetOrigin::deployment, reason,
-                                             [](Reason&) { return true; });
+                                             no_cross_check);
           components_.emplace(c.name, std::move(component));
         }
   modes_ = component_of_type(deployment, "ObservingModes", "modes");
@@ -180,10 +179,10 @@ json CommandDesk::check_parameter(const json& body) {
   Parameters& params = c->second->parameters();
   const std::string before = params.has(name) ? params.text(name) : "";
   Reason reason;
-  const bool ok = params.set_text(name, value, SetOrigin::command, reason, [](Reason&) { return true; });
+  const bool ok = params.set_text(name, value, SetOrigin::command, reason, no_cross_check);
   if (ok) {
     Reason ignored;
-    params.set_text(name, before, SetOrigin::deployment, ignored, [](Reason&) { return true; });
+    params.set_text(name, before, SetOrigin::deployment, ignored, no_cross_check);
     return nullptr;
   }
   return {{"status", "refused"}, {"reason", std::string(reason.data())}, {"command_id", 0}, {"value", before},
@@ -195,14 +194,13 @@ json CommandDesk::send(const json& body) {
   const std::string kind = text_member(body, "kind");
   if (kind == "mode") {
     const std::string mode = text_member(body, "mode");
-    const auto spec = mode_specs().find(mode);
-    if (spec == mode_specs().end()) choice_member(body, "mode", mode_specs());  // throws naming the choices
-    for (const auto& m : spec->second.required)
+    const ModeSpec spec = choice_member(body, "mode", mode_specs());
+    for (const auto& m : spec.required)
       if (!body.contains(m)) throw BadCommand("mode " + mode + " needs member \"" + m + "\"");
     msg::ModeCommand c;
-    c.mode(spec->second.code);
-    const auto number = [&](const char* m) { return spec->second.members.count(m) && body.contains(m) ? number_member(body, m) : 0.0; };
-    const auto count = [&](const char* m) { return spec->second.members.count(m) && body.contains(m) ? count_member(body, m) : 0u; };
+    c.mode(spec.code);
+    const auto number = [&](const char* m) { return spec.members.count(m) && body.contains(m) ? number_member(body, m) : 0.0; };
+    const auto count = [&](const char* m) { return spec.members.count(m) && body.contains(m) ? count_member(body, m) : 0u; };
     c.az_deg(number("az_deg"));
     c.el_deg(number("el_deg"));
     c.center_az_deg(number("center_az_deg"));

@@ -49,7 +49,6 @@ class CommandDesk {
   nlohmann::json check_parameter(const nlohmann::json& body);
   void log(const nlohmann::json& entry);
 
-  dds::Domain domain_;
   std::mutex mutex_;  // one command at a time: each waits for its own acknowledgement
   std::unique_ptr<dds::Commander> commander_;
   std::map<std::string, std::unique_ptr<Component>> components_;

@@ -5,7 +5,6 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -28,11 +27,7 @@ constexpr int64_t kSamplesEveryNs = 100'000'000;  // the page's plots: 10 update
 constexpr int64_t kStatusEveryNs = 500'000'000;
 constexpr std::size_t kMaxBodyBytes = 64 * 1024;
 
-double utc_now_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
+double utc_now_s() { return static_cast<double>(wall_ns()) * 1e-9; }
 
 // Samples of one topic waiting for the next "samples" message.
 struct Batch {
@@ -105,8 +100,9 @@ struct Station::Impl {
       throw std::runtime_error("no page at " + options.web_root + "/index.html (the build makes it: ground/web; or --web-root DIR)");
     hello = {{"type", "hello"}, {"commanding", !options.token.empty()}, {"enums", enums_json()},
              {"limits", model.limits_json()}, {"commands", desk.forms()}};
-    feed_thread = std::thread([this] { feed_loop(); });
+    // The server first: if its port is taken, no thread has started that the throw would orphan.
     start_server();
+    feed_thread = std::thread([this] { feed_loop(); });
     push_thread = std::thread([this] { push_loop(); });
   }
 
@@ -144,8 +140,7 @@ struct Station::Impl {
             ++samples;
             model.add(s);
             auto [it, fresh] = batches.try_emplace(s.layout->topic);
-            if (fresh || !layouts_known.count(s.layout->topic)) {
-              layouts_known.insert(s.layout->topic);
+            if (fresh) {  // a topic's first sample: its layout goes to every page first
               layouts.push_back(s.layout);
               new_layouts.push_back(s.layout);
             }
@@ -158,10 +153,13 @@ struct Station::Impl {
     }
   }
 
+  // The model brought up to now (ages, lost processes); under `mutex`.
+  void refresh_model(const std::vector<std::string>& discovered) { model.refresh(monotonic_ns(), utc_now_s(), discovered); }
+
   json status_now() {
     const std::vector<std::string> discovered = feed.processes();
     std::lock_guard<std::mutex> lock(mutex);
-    model.refresh(monotonic_ns(), utc_now_s(), discovered);
+    refresh_model(discovered);
     return model.status_json(monotonic_ns(), utc_now_s());
   }
 
@@ -189,7 +187,7 @@ struct Station::Impl {
       bool due = monotonic_ns() >= next_status;
       {
         std::lock_guard<std::mutex> lock(mutex);
-        model.refresh(monotonic_ns(), utc_now_s(), discovered);
+        refresh_model(discovered);
         due = due || model.changes() != pushed_changes;
         pushed_changes = model.changes();
         if (due) out.push_back(model.status_json(monotonic_ns(), utc_now_s()));
@@ -313,7 +311,6 @@ struct Station::Impl {
   dds::TelemetryFeed feed;
   json hello;
   std::map<std::string, Batch> batches;
-  std::set<std::string> layouts_known;
   std::vector<const dds::TopicLayout*> layouts, new_layouts;
   std::vector<std::string> skipped;
   uint64_t samples = 0;

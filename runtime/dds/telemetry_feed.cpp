@@ -4,8 +4,6 @@
 
 #include <chrono>
 #include <cstring>
-#include <deque>
-#include <map>
 #include <set>
 #include <thread>
 
@@ -28,12 +26,6 @@ namespace {
 // (the fastest telemetry topic is 120 Hz: a second of it), so what it misses is the link's loss.
 constexpr int kHistoryDepth = 256;
 constexpr int kMaxSamplesPerPoll = 4096;
-
-int64_t realtime_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 struct TopicReader {
   TopicLayout layout;
@@ -99,7 +91,7 @@ struct TelemetryFeed::Impl {
         if (!info.valid_data) continue;
         sample.layout = &r->layout;
         sample.arrival_ns = monotonic_ns();
-        sample.arrival_utc_ns = realtime_ns();
+        sample.arrival_utc_ns = wall_ns();
         sample.writer_process = process_of(info);
         flat_values(*r->data, r->type, sample.numbers, sample.texts);
         on_sample(sample);
